@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
+#include <limits>
 #include <map>
 #include <set>
 #include <yaml-cpp/yaml.h>
@@ -14,7 +15,9 @@
 #include "harness/outputs.hpp"
 #include "harness/plots.hpp"
 #include "harness/run.hpp"
+#include "harness/summary.hpp"
 #include "harness/synth.hpp"
+#include "harness/calibration.hpp"
 
 namespace tb {
 namespace {
@@ -61,6 +64,7 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
   RunOptions ro;
   ro.seed = e.seed;
   ro.jobs = ctx.jobs;
+  for (const auto& [id, kv] : e.settings) ro.settings[id] = Settings(kv.begin(), kv.end());
   Configured c;
   c.run = run_methods(ds, builtin_registry().match(e.methods), ro);
   ReportContext rc;
@@ -74,6 +78,172 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
 
 std::string fmt_num(double v, int sig = 4) { return std::isfinite(v) ? fmt::format("{:.{}g}", v, sig) : "–"; }
 
+
+// The CSV's value of column `name` in `row`, or "".
+std::string cell(const CsvTable& t, const std::vector<std::string>& row, std::string_view name) {
+  const int c = t.column(name);
+  return c < 0 ? std::string() : row[static_cast<std::size_t>(c)];
+}
+
+// "sample_{sample}" with {col} replaced by the row's cells.
+std::string expand(const std::string& pattern, const CsvTable& t, const std::vector<std::string>& row,
+                   const std::string& file) {
+  std::string out;
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '{') {
+      out += pattern[i];
+      continue;
+    }
+    const auto close = pattern.find('}', i);
+    if (close == std::string::npos) fail_input(fmt::format("experiment: group pattern '{}' has an open brace", pattern));
+    const std::string col = pattern.substr(i + 1, close - i - 1);
+    if (t.column(col) < 0) fail_input(fmt::format("experiment: {} has no column '{}' (group pattern '{}')", file, col, pattern));
+    out += cell(t, row, col);
+    i = close;
+  }
+  return out;
+}
+
+// Leaf area accuracy of one row, %, mvs-ornamentals eq. 7 (per leaf).
+double row_value(const ResultRow& r, const std::string& metric) {
+  const double t = *r.truth, e = *r.estimate;
+  if (metric == "laa") return 100.0 * (1.0 - std::abs(e - t) / t);
+  if (metric == "mape") return 100.0 * std::abs(e - t) / t;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
+                              const ExperimentContext& ctx) {
+  const CsvTable table = read_csv(ctx.paper_tables / p.file);
+  if (table.column("method") < 0 || table.column(p.column) < 0 || (p.trait.empty() && table.column("trait") < 0))
+    fail_input(fmt::format("experiment {}: {} needs columns method, {}{}", e.name, p.file, p.column,
+                           p.trait.empty() ? ", trait (or published.trait)" : ""));
+  const std::string species(find_preset(e.preset).species);
+  std::vector<SummaryRow> by_group;
+  if (!p.group.empty()) {
+    BootstrapOptions bo;
+    bo.resamples = e.bootstrap;
+    bo.seed = e.seed;
+    by_group = summarize(main.run, bo, true);
+  }
+  std::string md = fmt::format("\n## Against the paper ({}, `{}`)\n\n", p.file, p.metric);
+  if (!p.group.empty()) md += "Per group of samples (the paper's samples are our groups; its leaves are not ours, so "
+                              "only the group figures compare).\n\n";
+  md += fmt::format("| method | trait |{} published {} | ours {} [95 % CI] | r2_identity | MAPE % | RMSE | bias | n |\n"
+                    "| --- | --- |{} ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
+                    p.group.empty() ? "" : " group |", p.metric, p.metric, p.group.empty() ? "" : " --- |");
+  std::set<std::string> shown_groups;
+  for (const auto& row : table.rows) {
+    if (const std::string sp = cell(table, row, "species"); !sp.empty() && sp != species) continue;
+    const std::string id = p.method_prefix + cell(table, row, "method");
+    const std::string trait = p.trait.empty() ? cell(table, row, "trait") : p.trait;
+    const std::string group = p.group.empty() ? std::string() : expand(p.group, table, row, p.file);
+    const auto& rows = p.group.empty() ? main.summary : by_group;
+    const SummaryRow* s = nullptr;
+    for (const auto& x : rows)
+      if (x.method == id && trait_id(x.trait) == trait && x.group == group) s = &x;
+    const std::string gcol = p.group.empty() ? "" : fmt::format(" {} |", group);
+    const std::string published = cell(table, row, p.column);
+    if (!s) {
+      md += fmt::format("| `{}` | {} |{} {} | not run | | | | | |\n", id, trait, gcol, published);
+      continue;
+    }
+    shown_groups.insert(group);
+    const auto u = display_unit(s->trait);
+    const auto& ours = s->agreement.at(p.metric);
+    md += fmt::format("| `{}` | {} |{} {} | {:.4g} [{:.4g}, {:.4g}] | {:.4f} | {} | {} {} | {} {} | {} |\n", id, trait,
+                      gcol, published, ours.value, ours.ci95.low, ours.ci95.high,
+                      s->agreement.at("r2_identity").value, fmt_num(s->agreement.at("mape").value),
+                      fmt_num(s->agreement.at("rmse").value * u.per_si), u.name,
+                      fmt_num(s->agreement.at("bias").value * u.per_si), u.name, s->agreement.n);
+  }
+  if (p.per_item) {
+    // Each sample's own value, per group, a column per method (Table I's layout).
+    std::set<std::string> methods;
+    for (const auto& row : table.rows)
+      if (const std::string sp = cell(table, row, "species"); sp.empty() || sp == species)
+        methods.insert(p.method_prefix + cell(table, row, "method"));
+    for (const auto& group : shown_groups) {
+      std::map<std::string, std::map<std::string, double>> values;  // sample -> method -> value
+      for (const auto& r : main.run.rows)
+        if (r.group == group && r.ok && r.truth && methods.count(r.method) &&
+            trait_id(r.trait) == (p.trait.empty() ? trait_id(r.trait) : p.trait))
+          values[r.sample_id][r.method] = row_value(r, p.metric);
+      md += fmt::format("\n### {}: {} per sample (%)\n\n| sample |", group, p.metric);
+      for (const auto& m : methods) md += fmt::format(" `{}` |", m);
+      md += "\n| --- |";
+      for (std::size_t i = 0; i < methods.size(); ++i) md += " ---: |";
+      md += "\n";
+      for (const auto& [sample, per] : values) {
+        md += fmt::format("| {} |", sample);
+        for (const auto& m : methods) md += " " + (per.count(m) ? fmt_num(per.at(m), 4) : std::string("failed")) + " |";
+        md += "\n";
+      }
+    }
+  }
+  return md;
+}
+
+// The paper's unit of a fitted quantity, from its rmse_unit column.
+double per_si(const std::string& unit) {
+  if (unit == "m" || unit == "m2" || unit == "m3") return 1.0;
+  if (unit == "cm") return 1e2;
+  if (unit == "cm2") return 1e4;
+  if (unit == "cm3") return 1e6;
+  if (unit == "mm") return 1e3;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Configured& main,
+                         const ExperimentContext& ctx) {
+  const CsvTable t = read_csv(ctx.paper_tables / f.file);
+  for (const char* c : {"relation", "x", "y", "model", "published_formula", "published_r2", "published_rmse", "rmse_unit", "n"})
+    if (t.column(c) < 0) fail_input(fmt::format("experiment {}: {} has no column {}", e.name, f.file, c));
+  std::string md = fmt::format(
+      "\n## Fitted models against the paper ({}, relation `{}`)\n\n"
+      "The reference (our truth) fitted as a function of the measurement, reference = f(measured), each model as "
+      "the paper fitted it, in the paper's units; R² = 1 - SS_res/SS_tot of the fit (not of estimate against truth). "
+      "Our RMSE is sqrt(SS_res/n).\n\n"
+      "| x (measured) | y (reference) | model | published formula | published R² | published RMSE | ours: method | "
+      "our formula | our R² | our RMSE | n (paper / ours) |\n"
+      "| --- | --- | --- | --- | ---: | ---: | --- | --- | ---: | ---: | ---: |\n",
+      f.file, f.relation);
+  for (const auto& row : t.rows) {
+    if (!f.relation.empty() && cell(t, row, "relation") != f.relation) continue;
+    const std::string x = cell(t, row, "x"), y = cell(t, row, "y"), model = cell(t, row, "model");
+    const std::string unit = cell(t, row, "rmse_unit");
+    const std::string head = fmt::format("| {} | {} | {} | {} | {} | {} {} |", x, y, model, cell(t, row, "published_formula"),
+                                         cell(t, row, "published_r2"), cell(t, row, "published_rmse"), unit);
+    const auto it = f.map.find(x);
+    if (it == f.map.end()) {
+      md += head + " not mapped | | | | " + cell(t, row, "n") + " / – |\n";
+      continue;
+    }
+    const auto slash = it->second.find('/');
+    const std::string method = it->second.substr(0, slash);
+    const Trait trait = parse_trait(it->second.substr(slash + 1));
+    const double k = per_si(unit);
+    std::vector<double> xs, ys;
+    for (const auto& r : main.run.rows)
+      if (r.method == method && r.trait == trait && r.ok && r.truth) xs.push_back(*r.estimate * k), ys.push_back(*r.truth * k);
+    if (xs.size() < 3 || !std::isfinite(k)) {
+      md += head + fmt::format(" `{}` | {} | | | {} / {} |\n", method, xs.empty() ? "not run" : "too few rows",
+                               cell(t, row, "n"), xs.size());
+      continue;
+    }
+    Fit fit;
+    try {
+      fit = model == "linear" ? fit_linear(xs, ys) : model == "power" ? fit_power(xs, ys) : fit_power_offset(xs, ys);
+    } catch (const Error& err) {
+      md += head + fmt::format(" `{}` | fit failed: {} | | | {} / {} |\n", method, err.what(), cell(t, row, "n"), xs.size());
+      continue;
+    }
+    md += head + fmt::format(" `{}` | {}{} | {:.4f} | {} {} | {} / {} |\n", method, fit.formula,
+                             fit.converged ? "" : " (not converged)", fit.r2, fmt_num(fit.rmse), unit, cell(t, row, "n"),
+                             fit.n);
+  }
+  return md;
+}
 }  // namespace
 
 std::string source_commit() {
@@ -96,8 +266,9 @@ ExperimentSpec read_experiment(const fs::path& path) {
     fail_input(fmt::format("experiment: {}: {}", path.string(), e.what()));
   }
   if (!root.IsMap()) bad(path, "(top)", "expected a mapping of keys");
-  static const std::set<std::string> known{"name", "description", "preset", "count", "seed", "sensor",
-                                           "methods", "bootstrap", "published", "sweeps"};
+  static const std::set<std::string> known{"name",      "description", "preset",    "count", "seed",
+                                           "sensor",    "methods",     "bootstrap", "published",
+                                           "fits",      "sweeps",      "plant_cloud", "settings"};
   for (const auto& kv : root)
     if (!known.count(kv.first.as<std::string>())) bad(path, kv.first.as<std::string>(), "unknown key");
   ExperimentSpec e;
@@ -111,17 +282,66 @@ ExperimentSpec read_experiment(const fs::path& path) {
   if (e.count < 0) bad(path, "count", "must be >= 0");
   e.seed = get<std::uint64_t>(root, "seed", path, 1);
   if (root["sensor"]) e.sensor = parse_sensor(get<std::string>(root, "sensor", path, ""));
+  e.plant_cloud = get<std::string>(root, "plant_cloud", path, "scene");
+  if (e.plant_cloud != "scene" && e.plant_cloud != "organs")
+    bad(path, "plant_cloud", "'" + e.plant_cloud + "' (known: scene, organs)");
   e.methods = get<std::string>(root, "methods", path, "*");
   (void)builtin_registry().match(e.methods);
   e.bootstrap = get<int>(root, "bootstrap", path, 2000);
-  if (const auto p = root["published"]) {
-    PublishedSpec ps;
-    ps.file = get<std::string>(p, "file", path, "");
-    ps.metric = get<std::string>(p, "metric", path, "r2");
-    ps.method_prefix = get<std::string>(p, "method_prefix", path, "");
-    if (ps.file.empty()) bad(path, "published.file", "required");
-    if (!find_metric(ps.metric)) bad(path, "published.metric", "unknown metric '" + ps.metric + "'");
-    e.published = ps;
+  e.settings = get<std::map<std::string, std::map<std::string, std::string>>>(root, "settings", path, {});
+  for (const auto& [id, kv] : e.settings) {
+    const Method* m = builtin_registry().find(id);
+    if (!m) bad(path, "settings." + id, "unknown method id");
+    validate_settings(id, m->options, Settings(kv.begin(), kv.end()));
+  }
+  if (const auto pub = root["published"]) {
+    std::vector<YAML::Node> nodes;
+    if (pub.IsSequence())
+      for (const auto& n : pub) nodes.push_back(n);
+    else
+      nodes.push_back(pub);
+    for (const auto& p : nodes) {
+      if (!p.IsMap()) bad(path, "published", "expected a mapping (or a list of them)");
+      for (const auto& kv : p)
+        if (static const std::set<std::string> keys{"file", "metric", "column", "trait", "group", "per_item",
+                                                     "method_prefix"};
+            !keys.count(kv.first.as<std::string>()))
+          bad(path, "published." + kv.first.as<std::string>(), "unknown key");
+      PublishedSpec ps;
+      ps.file = get<std::string>(p, "file", path, "");
+      ps.metric = get<std::string>(p, "metric", path, "r2");
+      ps.method_prefix = get<std::string>(p, "method_prefix", path, "");
+      ps.column = get<std::string>(p, "column", path, "published_" + ps.metric);
+      ps.trait = get<std::string>(p, "trait", path, "");
+      ps.group = get<std::string>(p, "group", path, "");
+      ps.per_item = get<bool>(p, "per_item", path, false);
+      if (ps.file.empty()) bad(path, "published.file", "required");
+      if (!find_metric(ps.metric)) bad(path, "published.metric", "unknown metric '" + ps.metric + "'");
+      if (!ps.trait.empty() && !find_trait(ps.trait)) bad(path, "published.trait", "unknown trait '" + ps.trait + "'");
+      if (ps.per_item && ps.group.empty()) bad(path, "published.per_item", "needs published.group");
+      e.published.push_back(std::move(ps));
+    }
+  }
+  if (const auto fits = root["fits"]) {
+    std::vector<YAML::Node> nodes;
+    if (fits.IsSequence())
+      for (const auto& n : fits) nodes.push_back(n);
+    else
+      nodes.push_back(fits);
+    for (const auto& f : nodes) {
+      FitsSpec fs_;
+      fs_.file = get<std::string>(f, "file", path, "");
+      fs_.relation = get<std::string>(f, "relation", path, "");
+      if (fs_.file.empty()) bad(path, "fits.file", "required");
+      fs_.map = get<std::map<std::string, std::string>>(f, "map", path, {});
+      if (fs_.map.empty()) bad(path, "fits.map", "required: the CSV's x names -> method/trait");
+      for (const auto& [x, target] : fs_.map) {
+        const auto slash = target.find('/');
+        if (slash == std::string::npos || !find_trait(target.substr(slash + 1)))
+          bad(path, "fits.map." + x, "'" + target + "': expected method/trait with a known trait");
+      }
+      e.fits.push_back(std::move(fs_));
+    }
   }
   if (const auto sweeps = root["sweeps"]) {
     if (!sweeps.IsSequence()) bad(path, "sweeps", "expected a list");
@@ -136,12 +356,33 @@ ExperimentSpec read_experiment(const fs::path& path) {
       s.keep_fraction = get<double>(n, "keep_fraction", path, 1.0);
       s.count = get<int>(n, "count", path, 0);
       s.metric = get<std::string>(n, "metric", path, "mape");
+      s.method = get<std::string>(n, "method", path, "");
+      s.option = get<std::string>(n, "option", path, "");
       if (s.name.empty()) bad(path, "sweeps.name", "required");
-      if (s.parameter != "noise_mm" && s.parameter != "density_per_mm2" && s.parameter != "keep_fraction")
-        bad(path, "sweeps." + s.name + ".parameter",
-            "'" + s.parameter + "' (known: noise_mm, density_per_mm2, keep_fraction)");
-      if (s.values.empty()) bad(path, "sweeps." + s.name + ".values", "required, a list of numbers");
-      if (!find_metric(s.metric)) bad(path, "sweeps." + s.name + ".metric", "unknown metric '" + s.metric + "'");
+      const std::string key = "sweeps." + s.name;
+      if (s.parameter != "noise_mm" && s.parameter != "density_per_mm2" && s.parameter != "keep_fraction" &&
+          s.parameter != "option")
+        bad(path, key + ".parameter", "'" + s.parameter + "' (known: noise_mm, density_per_mm2, keep_fraction, option)");
+      if (s.values.empty()) bad(path, key + ".values", "required, a list of numbers");
+      if (!find_metric(s.metric)) bad(path, key + ".metric", "unknown metric '" + s.metric + "'");
+      if (s.parameter == "option") {
+        if (s.method.empty() || s.option.empty()) bad(path, key, "an option sweep needs method and option");
+        if (s.sensor || n["noise_mm"] || n["density_per_mm2"] || n["keep_fraction"] || n["count"])
+          bad(path, key, "an option sweep runs on the main data: no sensor, noise_mm, density_per_mm2, keep_fraction or count");
+        const auto methods = builtin_registry().match(s.method);
+        for (const Method* m : methods) {
+          const bool has = std::any_of(m->options.begin(), m->options.end(),
+                                       [&](const OptionSpec& o) { return o.key == s.option; });
+          if (!has) bad(path, key + ".option", fmt::format("method {} has no option '{}'", m->id, s.option));
+          for (double v : s.values) {
+            Settings one;
+            one[s.option] = fmt::format("{}", v);
+            validate_settings(m->id, m->options, one);
+          }
+        }
+      } else if (!s.method.empty() || !s.option.empty()) {
+        bad(path, key, "method and option belong to parameter: option");
+      }
       e.sweeps.push_back(std::move(s));
     }
   }
@@ -155,54 +396,56 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
   base.count = e.count;
   base.seed = e.seed;
   base.sensor = e.sensor;
+  base.plant_cloud = parse_plant_cloud(e.plant_cloud);
   const auto main = synth_and_run(e, out, base, ctx, fmt::format("{}: {}", e.name, e.preset));
 
   std::string md = fmt::format("# Experiment {}\n\n{}\n\n", e.name, e.description);
   md += fmt::format("- data: preset `{}` ({}), {} samples, sensor {}, seed {}\n", e.preset, preset.description,
                     main.run.samples, sensor_name(e.sensor.value_or(preset.sensor)), e.seed);
   md += fmt::format("- methods: {}\n- commit: {}\n", fmt::join(main.run.methods, ", "), source_commit());
+  for (const auto& [id, kv] : e.settings)
+    for (const auto& [k, v] : kv) md += fmt::format("- setting: `{}` {} = {}\n", id, k, v);
+  if (e.plant_cloud == "organs")
+    md += "- plant rows: the plant's own points only (leaves, petioles, stem; segmentation assumed perfect)\n";
   if (!ctx.command_line.empty()) md += fmt::format("- command: `{}`\n", ctx.command_line);
   md += "- the main run's full report: [run/report.md](run/report.md)\n";
 
-  if (e.published) {
-    const auto& p = *e.published;
-    const CsvTable table = read_csv(ctx.paper_tables / p.file);
-    const int cm = table.column("method"), ct = table.column("trait"), cv = table.column("published_" + p.metric);
-    if (cm < 0 || ct < 0 || cv < 0)
-      fail_input(fmt::format("experiment {}: {} has no columns method, trait, published_{}", e.name, p.file, p.metric));
-    md += fmt::format("\n## Against the paper ({}, `{}`)\n\n", p.file, p.metric);
-    md += fmt::format("| method | trait | published {0} | ours {0} [95 % CI] | r2_identity | MAPE % | RMSE | bias | n |\n"
-                      "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
-                      p.metric);
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
-      const auto& row = table.rows[r];
-      const std::string id = p.method_prefix + row[static_cast<std::size_t>(cm)];
-      const std::string trait = row[static_cast<std::size_t>(ct)];
-      const auto* s = [&]() -> const SummaryRow* {
-        for (const auto& x : main.summary)
-          if (x.method == id && trait_id(x.trait) == trait) return &x;
-        return nullptr;
-      }();
-      if (!s) {
-        md += fmt::format("| `{}` | {} | {} | not run | | | | | |\n", id, trait, row[static_cast<std::size_t>(cv)]);
-        continue;
-      }
-      const auto u = display_unit(s->trait);
-      const auto& ours = s->agreement.at(p.metric);
-      md += fmt::format("| `{}` | {} | {} | {:.4f} [{:.3f}, {:.3f}] | {:.4f} | {} | {} {} | {} {} | {} |\n", id, trait,
-                        row[static_cast<std::size_t>(cv)], ours.value, ours.ci95.low, ours.ci95.high,
-                        s->agreement.at("r2_identity").value, fmt_num(s->agreement.at("mape").value),
-                        fmt_num(s->agreement.at("rmse").value * u.per_si), u.name,
-                        fmt_num(s->agreement.at("bias").value * u.per_si), u.name, s->agreement.n);
-    }
-  }
+  for (const auto& p : e.published) md += published_section(e, p, main, ctx);
+  for (const auto& f : e.fits) md += fits_section(e, f, main, ctx);
 
   for (const auto& sw : e.sweeps) {
     const fs::path dir = out / "sweeps" / sw.name;
-    std::string csv = fmt::format("{},method,trait,n,{}\n", sw.parameter, sw.metric);
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) fail_input(fmt::format("experiment: cannot create {}: {}", dir.string(), ec.message()));
+    const std::string xname = sw.parameter == "option" ? sw.option : sw.parameter;
+    std::string csv = fmt::format("{},method,trait,n,{}\n", xname, sw.metric);
     // (method, trait) -> points of the sweep.
     std::map<std::pair<std::string, Trait>, PlotSeries> curves;
     for (double value : sw.values) {
+      if (sw.parameter == "option") {
+        // The main data again, the method(s) with this option value.
+        const Dataset ds = read_dataset(out / "data");
+        RunOptions ro;
+        ro.seed = e.seed;
+        ro.jobs = ctx.jobs;
+        for (const auto& [id, kv] : e.settings) ro.settings[id] = Settings(kv.begin(), kv.end());
+        const auto methods = builtin_registry().match(sw.method);
+        for (const Method* m : methods) ro.settings[m->id][sw.option] = fmt::format("{}", value);
+        const RunResult r = run_methods(ds, methods, ro);
+        BootstrapOptions bo;
+        bo.resamples = 0;
+        bo.seed = e.seed;
+        for (const auto& s : summarize(r, bo)) {
+          const double m = s.agreement.at(sw.metric).value;
+          csv += fmt::format("{},{},{},{},{}\n", value, s.method, trait_id(s.trait), s.agreement.n, m);
+          auto& curve = curves[{s.method, s.trait}];
+          curve.name = s.method;
+          curve.x.push_back(value);
+          curve.y.push_back(m);
+        }
+        continue;
+      }
       SynthOptions so = base;
       so.count = sw.count > 0 ? sw.count : e.count;
       if (sw.sensor) so.sensor = sw.sensor;
@@ -221,10 +464,17 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
       }
     }
     write_file_atomic(dir / "sweep.csv", csv);
-    md += fmt::format("\n## Sweep: {} against {}\n\n", sw.metric, sw.parameter);
-    md += fmt::format("Sensor {}, {} samples per value; the data: [sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",
-                      sensor_name(sw.sensor.value_or(e.sensor.value_or(preset.sensor))),
-                      sw.count > 0 ? sw.count : (e.count > 0 ? e.count : preset.count), sw.name, sw.name);
+    if (sw.parameter == "option") {
+      md += fmt::format("\n## Sweep: {} against option `{}` of `{}`\n\n", sw.metric, sw.option, sw.method);
+      md += fmt::format("The main data, the other options at their defaults; the data: "
+                        "[sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",
+                        sw.name, sw.name);
+    } else {
+      md += fmt::format("\n## Sweep: {} against {}\n\n", sw.metric, sw.parameter);
+      md += fmt::format("Sensor {}, {} samples per value; the data: [sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",
+                        sensor_name(sw.sensor.value_or(e.sensor.value_or(preset.sensor))),
+                        sw.count > 0 ? sw.count : (e.count > 0 ? e.count : preset.count), sw.name, sw.name);
+    }
     std::set<Trait> traits;
     for (const auto& [key, curve] : curves) traits.insert(key.second);
     for (Trait t : traits) {
@@ -232,16 +482,16 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
       for (const auto& [key, curve] : curves)
         if (key.second == t) series.push_back(curve);
       PlotSpec spec;
-      spec.title = fmt::format("{}: {} against {}", trait_id(t), sw.metric, sw.parameter);
-      spec.x_label = sw.parameter;
+      spec.title = fmt::format("{}: {} against {}", trait_id(t), sw.metric, xname);
+      spec.x_label = xname;
       spec.y_label = find_metric(sw.metric)->unit_kind == "percent" ? sw.metric + " (%)" : sw.metric;
       spec.identity_line = false;
       spec.connect = true;
       const std::string file = fmt::format("sweeps/{}/{}.png", sw.name, trait_id(t));
       write_file_atomic(out / file, plot_png(spec, series));
-      md += fmt::format("\n### {} ({} against {})\n\n![{}]({})\n\n| method |", trait_id(t), sw.metric, sw.parameter,
+      md += fmt::format("\n### {} ({} against {})\n\n![{}]({})\n\n| method |", trait_id(t), sw.metric, xname,
                         file, file);
-      for (double v : sw.values) md += fmt::format(" {} = {} |", sw.parameter, v);
+      for (double v : sw.values) md += fmt::format(" {} = {} |", xname, v);
       md += "\n| --- |";
       for (std::size_t i = 0; i < sw.values.size(); ++i) md += " ---: |";
       md += "\n";

@@ -16,25 +16,42 @@
 //   count: 20                    # default: the preset's
 //   seed: 1
 //   sensor: kinect_v2            # default: the preset's
+//   plant_cloud: organs          # scene (default) | organs: see SynthOptions
 //   methods: "lw.*"              # globs, as for run
+//   settings:                    # option overrides per method id, as run --set ID:key=value
+//     area.facet_delaunay: {facet_radius: 0.060}
 //   bootstrap: 2000
-//   published:                   # ../shared/paper-tables-style CSV with columns
-//     file: eggplant-lw_summary.csv   #   method, trait, published_<metric>
-//     metric: r2
+//   published:                   # one table or a list of them: ../shared/paper-tables CSVs
+//     file: eggplant-lw_summary.csv   #   with columns method[, trait][, species][, ...], column
+//     metric: r2                 # our metric the published column holds
+//     column: published_r2       # default published_<metric>
+//     trait: leaf_area           # when the CSV has no trait column
+//     group: "sample_{sample}"   # per group: our group named by the CSV's columns ({col})
+//     per_item: true             # with group: also each sample's value, as Table I lists leaves
 //     method_prefix: "lw."       # the CSV's method names with this prefix are our ids
+//   fits:                        # lettuce-kinect Table 3: reference = f(measured)
+//     file: lettuce-kinect_table3_fits.csv  # relation, x, y, model, published_formula,
+//     relation: reference_kinect            # published_r2, published_rmse, rmse_unit, n
+//     map: {kinect_volume: volume.tetra_grid/volume_tissue}   # x -> our method/trait
 //   sweeps:
 //     - name: noise
-//       parameter: noise_mm      # noise_mm | density_per_mm2 | keep_fraction
+//       parameter: noise_mm      # noise_mm | density_per_mm2 | keep_fraction | option
 //       values: [0, 0.5, 1, 2, 3]
 //       sensor: ideal
 //       noise_mm: 0              # the fixed values of the other parameters
 //       density_per_mm2: 1
 //       count: 20
 //       metric: mape             # plotted against the parameter, per method and trait
+//     - name: gpt_mu             # an option sweep: the main data, one method glob,
+//       parameter: option        # `--set option=value` per value (no new data)
+//       method: area.gpt_mesh
+//       option: mu
+//       values: [2.5, 5, 10]
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,12 +70,23 @@ struct SweepSpec {
   double keep_fraction = 1.0;
   int count = 0;  // 0: the experiment's
   std::string metric = "mape";
+  std::string method, option;  // parameter "option": a method glob and its option
 };
 
 struct PublishedSpec {
   std::string file;           // relative to the paper-tables folder
   std::string metric = "r2";  // our metric name the published column holds
   std::string method_prefix;  // prepended to the CSV's method names
+  std::string column;         // default "published_" + metric
+  std::string trait;          // fixed trait when the CSV has no trait column
+  std::string group;          // pattern naming our group from CSV columns, "{col}"
+  bool per_item = false;      // with group: list each sample's value per group
+};
+
+struct FitsSpec {
+  std::string file;      // relative to the paper-tables folder
+  std::string relation;  // rows of this relation
+  std::map<std::string, std::string> map;  // CSV x name -> "method/trait"
 };
 
 struct ExperimentSpec {
@@ -67,8 +95,11 @@ struct ExperimentSpec {
   std::uint64_t seed = 1;
   std::optional<SensorKind> sensor;
   std::string methods = "*";
+  std::map<std::string, std::map<std::string, std::string>> settings;  // method id -> key -> value
   int bootstrap = 2000;
-  std::optional<PublishedSpec> published;
+  std::string plant_cloud = "scene";
+  std::vector<PublishedSpec> published;
+  std::vector<FitsSpec> fits;
   std::vector<SweepSpec> sweeps;
 };
 

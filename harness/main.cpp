@@ -5,7 +5,7 @@
 //                  [--set [ID:]key=value ...] [--shard i/N]
 //   traitbench merge --out OUT [--dataset DIR] SHARD_OUT...
 //   traitbench synth --preset NAME [--count N] [--seed S] --out DIR [--sensor kinect_v2|sr4000|mvs|ideal]
-//                    [--write-meshes] [--write-views] [--jobs N]
+//                    [--write-meshes] [--write-views] [--jobs N] [--plant-cloud scene|organs]
 //   traitbench render --preset NAME [--sample K] [--seed S] [--sensor ...] --out FILE.png
 //   traitbench experiment FILE.yaml --out DIR [--jobs N]
 //   traitbench compare BASELINE CURRENT [--relative R] [--absolute A]   (exit 1 on a regression)
@@ -258,6 +258,10 @@ int main(int argc, char** argv) {
   synth_cmd->add_option("--sensor", synth_sensor, "kinect_v2 | sr4000 | mvs | ideal (default: the paper's)");
   synth_cmd->add_flag("--write-meshes", so.write_meshes, "also write each sample's true mesh (column true_mesh)");
   synth_cmd->add_flag("--write-views", so.write_views, "also write each depth view, its 16-bit depth PNG and poses");
+  std::string synth_plant_cloud = "scene";
+  synth_cmd->add_option("--plant-cloud", synth_plant_cloud,
+                        "plant rows' file: scene (the whole scan) | organs (leaves, petioles, stem only)")
+      ->default_val("scene");
   synth_cmd->add_option("--jobs", so.jobs, "parallel samples (0: all cores)")->default_val(0)->check(CLI::Range(0, 1024));
   synth_cmd->add_option("--pose-error-deg", so.pose_rotation_error_deg, "rotation error of the reported view poses")
       ->default_val(0.0)->check(CLI::Range(0.0, 45.0));
@@ -321,6 +325,7 @@ int main(int argc, char** argv) {
       so.extra_noise_sd = synth_noise_mm * 1e-3;
       so.ideal_density = synth_density * 1e6;
       if (!synth_sensor.empty()) so.sensor = parse_sensor(synth_sensor);
+      so.plant_cloud = parse_plant_cloud(synth_plant_cloud);
       const auto r = synthesize(so);
       fmt::print("{}: {} samples, {} plant rows, {} leaf rows ({} leaves seen by fewer than {} points left out), "
                  "{} points, {:.1f} s\nwrote {}/manifest.csv\n",

@@ -90,7 +90,20 @@ Written write_sample(const Preset& preset, int index, const SynthOptions& o) {
     return m;
   };
   if (preset.plants) {
-    Row plant{meta(s.id, Level::Plant), scan_path, std::nullopt, {}};
+    std::string plant_path = scan_path;
+    if (o.plant_cloud == SynthOptions::PlantCloud::Organs) {
+      // The plant's own points: leaves, petioles and stem (synthetic/scene.hpp).
+      std::vector<std::size_t> keep;
+      for (std::size_t i = 0; i < s.scan.size(); ++i)
+        if (const int l = s.scan.labels[i]; l == organ::stem || l == organ::petiole || organ::is_leaf(l))
+          keep.push_back(i);
+      const PointCloud organs = s.scan.subset(keep);
+      plant_path = fmt::format("samples/{}_plant.ply", s.id);
+      write_ply(o.out / plant_path, organs, Precision::Float,
+                fmt::format("traitbench synth preset {} sample {} seed {} sensor {}: plant organs only", preset.name,
+                            index + 1, o.seed, sensor_name(s.sensor)));
+    }
+    Row plant{meta(s.id, Level::Plant), plant_path, std::nullopt, {}};
     for (Trait t : plant_row_traits())
       if (auto v = s.model.truth.find(t); v != s.model.truth.end()) plant.meta.truth[t] = v->second;
     if (o.write_meshes) {
@@ -140,6 +153,12 @@ Written write_sample(const Preset& preset, int index, const SynthOptions& o) {
 }
 
 }  // namespace
+
+SynthOptions::PlantCloud parse_plant_cloud(const std::string& text) {
+  if (text == "scene") return SynthOptions::PlantCloud::Scene;
+  if (text == "organs") return SynthOptions::PlantCloud::Organs;
+  fail_usage(fmt::format("plant cloud '{}': expected scene or organs", text));
+}
 
 SynthSummary synthesize(const SynthOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();

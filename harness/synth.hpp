@@ -44,7 +44,15 @@ struct SynthOptions {
   double ideal_density = 1e6;            // points per m² of the ideal sensor
   double extra_noise_sd = 0.0;           // m, Gaussian per axis added to every scanned point
   double keep_fraction = 1.0;            // random fraction of the scanned points kept
+  // What a plant row's file holds: the whole scan (pot, soil, turntable and
+  // backdrop too: what a segmentation pipeline starts from), or only the
+  // plant's own points (leaves, petioles, stem: segmentation assumed
+  // perfect, so that plant-level methods are scored on their own).
+  enum class PlantCloud { Scene, Organs } plant_cloud = PlantCloud::Scene;
 };
+
+// "scene" or "organs"; throws tb::Error (Usage) naming the value.
+[[nodiscard]] SynthOptions::PlantCloud parse_plant_cloud(const std::string& text);
 
 struct SynthSummary {
   int samples = 0;

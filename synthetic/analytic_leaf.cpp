@@ -1,6 +1,7 @@
 #include "synthetic/analytic_leaf.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <boost/math/special_functions/ellint_2.hpp>
 #include <cmath>
 #include <fmt/format.h>
@@ -105,7 +106,21 @@ std::vector<Sample> builtin_leaf_set(std::uint64_t seed, std::size_t count) {
     spec.noise_sd = i % 3 == 2 ? 0.0005 : 0.0;
     spec.points = 4000;
     spec.seed = derive_seed(seed, "builtin_leaf", std::to_string(i));
-    out.push_back(make_ellipse_leaf(spec, fmt::format("leaf_{:02d}", i)));
+    Sample leaf = make_ellipse_leaf(spec, fmt::format("leaf_{:02d}", i));
+    // Key points as an operator picks them: points of the cloud (the
+    // nearest to the true ones), so no method measures exact truth points.
+    const auto pick = [&](std::optional<Vec3>& k) {
+      if (!k) return;
+      const auto& pts = leaf.cloud.points;
+      *k = *std::min_element(pts.begin(), pts.end(), [&](const Vec3& a, const Vec3& b) {
+        return (a - *k).squaredNorm() < (b - *k).squaredNorm();
+      });
+    };
+    pick(leaf.key_points.base);
+    pick(leaf.key_points.tip);
+    pick(leaf.key_points.width_left);
+    pick(leaf.key_points.width_right);
+    out.push_back(std::move(leaf));
   }
   return out;
 }

@@ -49,7 +49,9 @@ struct EllipseLeafSpec {
 // elliptic blades of eggplant leaf size (length 8-20 cm, length/width
 // 1.3-2.0: our choice, eggplant-lw prints no sizes), half flat and half bent
 // (a/R up to 0.6), inclinations 0-60 degrees, 0.5 mm noise on a third of
-// them. Group "flat" or "bent". Deterministic in the seed.
+// them. Group "flat" or "bent". Key points are picked on the cloud (the
+// points nearest the true ones), as an operator would. Deterministic in the
+// seed.
 [[nodiscard]] std::vector<Sample> builtin_leaf_set(std::uint64_t seed = 1, std::size_t count = 24);
 
 }  // namespace tb

@@ -184,7 +184,7 @@ TEST(Cli, RunOnADatasetWithABadSampleKeepsTheOthers) {
   EXPECT_NE(results.find("good,lw.pca_box,leaf_length,0.04,0.04"), std::string::npos) << results;
   EXPECT_NE(results.find("bad,lw.pca_box,leaf_length,0.1,,error,"), std::string::npos) << results;
   EXPECT_NE(results.find("bad.ply"), std::string::npos);
-  const auto usage = run_cli("run --dataset " + dir.string() + " --methods 'volume.*'");
+  const auto usage = run_cli("run --dataset " + dir.string() + " --methods 'tomato.*'");
   EXPECT_EQ(usage.code, 2);
   EXPECT_NE(usage.err.find("matches no method"), std::string::npos) << usage.err;
   const auto nodir = run_cli("run --dataset /nonexistent/ds");

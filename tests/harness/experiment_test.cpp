@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
+
+#include "core/csv.hpp"
 
 #include "core/error.hpp"
 #include "harness/experiment.hpp"
@@ -35,6 +38,44 @@ TEST(Experiment, FilesAreReadStrictly) {
                 .find("count: cannot read"),
             std::string::npos);
   EXPECT_THROW((void)read_experiment(write(d, "f.yaml", "[unclosed")), Error);
+  const auto sweep_error = [&](const std::string& name, const std::string& sweep) {
+    return message_of([&] {
+      (void)read_experiment(write(d, name, "name: x\npreset: eggplant-kinect\nsweeps:\n  - " + sweep + "\n"));
+    });
+  };
+  EXPECT_NE(sweep_error("g.yaml", "{name: s, parameter: option, values: [1]}").find("needs method and option"),
+            std::string::npos);
+  EXPECT_NE(sweep_error("h.yaml", "{name: s, parameter: option, method: lw.boundary_polygon, option: colour, values: [1]}")
+                .find("method lw.boundary_polygon has no option 'colour'"),
+            std::string::npos);
+  EXPECT_NE(sweep_error("i.yaml", "{name: s, parameter: option, method: lw.boundary_polygon, option: strip_width, values: [5]}")
+                .find("strip_width"),
+            std::string::npos);
+  EXPECT_NE(sweep_error("j.yaml", "{name: s, parameter: option, method: lw.boundary_polygon, option: strip_width, "
+                                  "values: [0.002], sensor: ideal}")
+                .find("runs on the main data"),
+            std::string::npos);
+  EXPECT_NE(sweep_error("k.yaml", "{name: s, parameter: noise_mm, option: strip_width, values: [1]}")
+                .find("belong to parameter: option"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] {
+              (void)read_experiment(write(d, "l.yaml", "name: x\npreset: eggplant-kinect\nsettings: {lw.nothing: {a: 1}}\n"));
+            }).find("settings.lw.nothing: unknown method id"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] {
+              (void)read_experiment(write(d, "m.yaml", "name: x\npreset: eggplant-kinect\nplant_cloud: pot\n"));
+            }).find("plant_cloud: 'pot'"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] {
+              (void)read_experiment(write(d, "n.yaml", "name: x\npreset: eggplant-kinect\n"
+                                                       "fits: {file: f.csv, map: {x: lw.pca_box/colour}}\n"));
+            }).find("fits.map.x"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] {
+              (void)read_experiment(write(d, "o.yaml", "name: x\npreset: eggplant-kinect\n"
+                                                       "published: {file: f.csv, per_item: true}\n"));
+            }).find("needs published.group"),
+            std::string::npos);
   EXPECT_THROW((void)read_experiment(d.path() / "missing.yaml"), Error);
 }
 
@@ -56,4 +97,47 @@ TEST(Experiment, SmallExperimentEndToEnd) {
   for (const char* f : {"report.md", "run/summary.csv", "data/manifest.csv", "sweeps/noise/sweep.csv",
                         "sweeps/noise/leaf_length.png", "sweeps/noise/runs/noise_mm_1/run/results.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+}
+
+// Option sweeps run one method at each value on the main data; published
+// figures per group; per-sample values; fitted models in the paper's units.
+TEST(Experiment, OptionSweepGroupsAndFits) {
+  tb::test::TempDir d;
+  const auto tables = d.folder("tables");
+  std::ofstream(tables / "groups.csv") << "method,g,published_mean_laa_pct\nboundary_polygon,leaf,97.5\n";
+  std::ofstream(tables / "fits.csv")
+      << "relation,x,y,model,published_formula,published_r2,published_rmse,rmse_unit,n\n"
+         "ref,measured_area,reference_area,linear,y = x,0.99,1.0,cm2,9\n"
+         "ref,measured_mass,reference_mass,power,y = x^2,0.9,1.0,g,9\n";
+  const auto file = write(d, "x.yaml",
+                          "name: tiny\npreset: eggplant-kinect\ncount: 4\nseed: 3\nmethods: lw.boundary_polygon\n"
+                          "bootstrap: 20\nsettings: {lw.boundary_polygon: {strip_width: 0.003}}\n"
+                          "published:\n  - {file: groups.csv, metric: laa, column: published_mean_laa_pct,\n"
+                          "     trait: leaf_area, group: '{g}', per_item: true, method_prefix: 'lw.'}\n"
+                          "fits: {file: fits.csv, relation: ref, map: {measured_area: lw.boundary_polygon/leaf_area}}\n"
+                          "sweeps:\n  - {name: strips, parameter: option, method: lw.boundary_polygon, option: strip_width,\n"
+                          "     values: [0.001, 0.02], metric: mape}\n");
+  ExperimentContext ctx;
+  ctx.paper_tables = tables;
+  const auto out = d.path() / "out";
+  const std::string md = run_experiment(read_experiment(file), out, ctx);
+  EXPECT_NE(md.find("- setting: `lw.boundary_polygon` strip_width = 0.003"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `lw.boundary_polygon` | leaf_area | leaf | 97.5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("### leaf: laa per sample (%)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| eggplant-kinect_0004 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| measured_area | reference_area | linear | y = x | 0.99 | 1.0 cm2 | `lw.boundary_polygon` | y = "),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| measured_mass | reference_mass | power | y = x^2 | 0.9 | 1.0 g | not mapped |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("## Sweep: mape against option `strip_width` of `lw.boundary_polygon`"), std::string::npos) << md;
+  // The sweep ran the method at both values, and the values matter.
+  const CsvTable sweep = read_csv(out / "sweeps/strips/sweep.csv");
+  ASSERT_EQ(sweep.header.front(), "strip_width");
+  std::map<std::string, std::vector<std::string>> by_trait;
+  for (const auto& r : sweep.rows) by_trait[r[2]].push_back(r[4]);
+  ASSERT_EQ(by_trait["leaf_area"].size(), 2u);
+  EXPECT_NE(by_trait["leaf_area"][0], by_trait["leaf_area"][1]);
+  EXPECT_TRUE(fs::exists(out / "sweeps/strips/leaf_area.png"));
+  EXPECT_FALSE(fs::exists(out / "sweeps/strips/runs"));  // no new data for an option sweep
 }

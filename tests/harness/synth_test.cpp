@@ -188,3 +188,30 @@ TEST(Synth, RenderGivesAPictureOfModelAndScan) {
   EXPECT_GT(green_left, 200u);
   EXPECT_GT(green_right, 50u);
 }
+
+TEST(Synth, OrgansPlantCloudHoldsOnlyThePlantsPoints) {
+  const auto& tmp = tb::test::process_scratch();
+  auto scene = options("corn-tof-v3", 1, tmp.folder("organs_scene"));
+  scene.sensor = SensorKind::Ideal;
+  auto organs = scene;
+  organs.out = tmp.folder("organs_organs");
+  organs.plant_cloud = SynthOptions::PlantCloud::Organs;
+  (void)synthesize(scene);
+  (void)synthesize(organs);
+  const auto plant_of = [](const fs::path& dir) {
+    const auto ds = read_dataset(dir);
+    for (const auto& src : ds.samples)
+      if (src.meta.level == Level::Plant) return src.load();
+    ADD_FAILURE() << "no plant row in " << dir;
+    return Sample{};
+  };
+  const Sample whole = plant_of(scene.out), own = plant_of(organs.out);
+  const auto is_organ = [](int l) { return l == organ::stem || l == organ::petiole || organ::is_leaf(l); };
+  ASSERT_TRUE(own.cloud.has_labels());
+  EXPECT_TRUE(std::all_of(own.cloud.labels.begin(), own.cloud.labels.end(), is_organ));
+  const auto organ_points = std::count_if(whole.cloud.labels.begin(), whole.cloud.labels.end(), is_organ);
+  EXPECT_EQ(static_cast<std::ptrdiff_t>(own.cloud.size()), organ_points);
+  EXPECT_LT(own.cloud.size(), whole.cloud.size());  // pot, soil, turntable are gone
+  EXPECT_EQ(own.truth, whole.truth);
+  EXPECT_THROW((void)parse_plant_cloud("pot"), Error);
+}
