@@ -12,6 +12,7 @@ void register_lw_plane_methods(Registry& registry);
 void register_lw_geodesic_methods(Registry& registry);
 void register_area_leaf_methods(Registry& registry);
 void register_area_plant_methods(Registry& registry);
+void register_height_methods(Registry& registry);
 
 void register_builtin_methods(Registry& registry) {
   register_lw_pca_box(registry);
@@ -20,6 +21,7 @@ void register_builtin_methods(Registry& registry) {
   register_lw_geodesic_methods(registry);
   register_area_leaf_methods(registry);
   register_area_plant_methods(registry);
+  register_height_methods(registry);
 }
 
 }  // namespace tb

@@ -1,0 +1,75 @@
+// The interface of a processing stage: one step that turns raw scans into
+// what methods measure (methods.md, "Stages that turn raw scans into
+// leaves"): filters, segmentation, registration, smoothing. A stage has the
+// same discipline as a method: an id (family prefix: `filter.`, `seg.`,
+// `reg.`, `smooth.`), its paper and section, options with the paper's
+// defaults and ranges, and clear errors naming itself and the value.
+//
+// A stage edits a Sample in place: it may replace `cloud` (the points the
+// next stage and the methods see: after a segmentation, the plant) and put
+// the point sets it separated into `parts` under documented names ("soil",
+// "in_pot_plant", "pot", "non_plant", ...), where later stages and methods
+// find them. Point attributes (colours, normals, labels) travel with the
+// points they belong to, so that a synthetic sample's true labels can score
+// a segmentation afterwards.
+//
+// A pipeline (issue 6) is a named sequence of stages, each with settings,
+// followed by methods; stages are registered explicitly, like methods.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "core/sample.hpp"
+#include "methods/method.hpp"
+#include "methods/options.hpp"
+
+namespace tb {
+
+struct StageCall {
+  Settings settings;        // key=value overrides of the stage's options
+  std::uint64_t seed = 0;   // for every random choice the stage makes
+};
+
+// What a stage says about one sample: counts and fitted values for the
+// report ("soil: 812 points", "cone apex z = 0.31 m").
+struct StageReport {
+  std::vector<std::string> notes;
+  std::map<std::string, double> values;  // SI; named diagnostics
+};
+
+struct Stage {
+  std::string id;
+  Citation citation;
+  std::string summary;               // one line: what it does
+  std::vector<OptionSpec> options;   // with defaults and ranges
+  bool deterministic = true;         // same sample + seed -> same result
+  // Throws tb::Error naming the stage and the value it declined.
+  std::function<void(Sample&, const StageCall&, StageReport&)> apply;
+};
+
+class StageRegistry {
+ public:
+  // Throws tb::Error (Usage) on a duplicate id or an incomplete stage.
+  void add(Stage stage);
+  // Throws tb::Error (Usage) listing the known ids when `id` is unknown.
+  [[nodiscard]] const Stage& get(const std::string& id) const;
+  [[nodiscard]] const Stage* find(const std::string& id) const noexcept;
+  [[nodiscard]] std::vector<const Stage*> all() const;
+
+ private:
+  std::map<std::string, Stage> stages_;
+};
+
+// The registry with every built-in stage.
+[[nodiscard]] const StageRegistry& builtin_stages();
+void register_builtin_stages(StageRegistry& registry);
+
+// Runs one stage: validates the settings against its options first, then
+// applies it. Throws what the stage throws.
+StageReport apply_stage(const Stage& stage, Sample& sample, const StageCall& call);
+
+}  // namespace tb
