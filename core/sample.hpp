@@ -35,6 +35,9 @@ struct Sample {
   std::string id;
   Level level = Level::Leaf;
   PointCloud cloud;                   // metres
+  // Point sets processing stages separated from `cloud`, by name ("soil",
+  // "non_plant", ...; see methods/stage.hpp); empty for a sample read from a file.
+  std::map<std::string, PointCloud> parts;
   std::optional<TriangleMesh> mesh;   // metres
   Frame frame;
   LengthUnit source_unit = LengthUnit::Metre;  // the unit the file was written in

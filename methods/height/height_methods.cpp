@@ -1,9 +1,10 @@
 // Registration of the plant height methods (lettuce-kinect 2.6.1, corn-kinect,
-// corn-tof 2.4.1): filled in as they are written.
+// corn-tof 2.4.1). Each family lives in its own header/source pair.
+#include "methods/height/lettuce_height.hpp"
 #include "methods/method.hpp"
 
 namespace tb {
 
-void register_height_methods(Registry&) {}
+void register_height_methods(Registry& registry) { register_height_lettuce(registry); }
 
 }  // namespace tb

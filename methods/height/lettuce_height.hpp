@@ -22,10 +22,6 @@
 // points, for eq. 9 at least one in-pot plant point. Throws tb::Error naming
 // the method and the count otherwise. Deterministic, O(n).
 //
-// The registered methods (height_methods.cpp) take a Sample: given the
-// parts a pipeline's stages left ("soil", "in_pot_plant"), they use them;
-// given a plain scene scan they run filter.hsi_plant and seg.pot_cone
-// themselves with their defaults and say so in their notes.
 #pragma once
 
 #include <cstddef>
@@ -34,6 +30,8 @@
 #include "core/geometry.hpp"
 
 namespace tb {
+
+class Registry;
 
 struct HeightAbsoluteSoilOptions {
   int min_soil_points = 10;  // MinSoilPoints, fewest soil points for eq. 8, [1, 1e9] (lettuce-kinect 2.6.1, Table 2)
@@ -51,5 +49,15 @@ struct LettuceHeight {
                                                  const HeightAbsoluteSoilOptions& options = {});
 [[nodiscard]] LettuceHeight height_absolute_plant_bottom(std::span<const Vec3> plant,
                                                          std::span<const Vec3> in_pot_plant);
+
+// height.relative, height.absolute_soil, height.absolute_plant_bottom. The
+// plant is the sample's cloud once a stage has segmented it (a part
+// "non_plant", "soil" or "in_pot_plant" present), soil and in-pot plant its
+// parts "soil" and "in_pot_plant". A sample without those parts (a raw
+// scene scan) gets filter.hsi_plant and, for the absolute heights,
+// seg.pot_cone run on a copy with their defaults, said in the notes;
+// height.relative on an uncoloured cloud without parts takes the whole
+// cloud as the plant, and says so. The frame must be z up.
+void register_height_lettuce(Registry& registry);
 
 }  // namespace tb

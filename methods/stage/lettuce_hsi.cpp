@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "methods/stage.hpp"
 
 namespace tb {
 namespace {
@@ -25,6 +26,23 @@ void check(const HsiPlantOptions& o) {
                      kId, o.plant_min_saturation, o.plant_min_intensity, o.non_plant_max_saturation));
   if (!(o.smooth_radius >= 0.0 && o.smooth_radius <= 0.1))
     fail(fmt::format("{}: smooth_radius must lie in [0, 0.1] m, got {}", kId, o.smooth_radius));
+}
+
+const OptionBinder<HsiPlantOptions>& binder() {
+  static const OptionBinder<HsiPlantOptions> b = [] {
+    OptionBinder<HsiPlantOptions> o;
+    o.option("plant_min_saturation", &HsiPlantOptions::plant_min_saturation, 0.0, 1.0, "",
+             "eq. 1: plant needs S above this", "lettuce-kinect 2.3, eq. 1 (printed '01l', read 0.1)");
+    o.option("plant_min_intensity", &HsiPlantOptions::plant_min_intensity, 0.0, 1.0, "",
+             "eq. 1: plant needs I above this", "lettuce-kinect 2.3, eq. 1");
+    o.option("non_plant_max_saturation", &HsiPlantOptions::non_plant_max_saturation, 0.0, 1.0, "",
+             "eq. 2: S below this is non-plant", "lettuce-kinect 2.3, eq. 2 (printed '0l', read 0.1)");
+    o.option("smooth_radius", &HsiPlantOptions::smooth_radius, 0.0, 0.1, "m",
+             "radius of the colour smoothing before the test; 0 = raw colours",
+             "ours: 2.3 smooths 'using a neighbor-based weighting method' it does not give; 2 Kinect pixels at 0.75 m");
+    return o;
+  }();
+  return b;
 }
 
 }  // namespace
@@ -150,6 +168,34 @@ HsiSplit hsi_plant_split(const PointCloud& cloud, const HsiPlantOptions& options
     for (std::size_t i = 0; i < cloud.size(); ++i) classify(i, rgb_to_hsi(cloud.colors[i]));
   }
   return split;
+}
+
+void register_filter_hsi_plant(StageRegistry& registry) {
+  Stage s;
+  s.id = kId;
+  s.citation = {"lettuce-kinect", "2.3, eq. 1-2"};
+  s.summary = "plant / non-plant split by the paper's HSI quadric models; the cloud becomes the plant, parts "
+              "non_plant and hsi_ambiguous";
+  s.options = binder().specs();
+  s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
+    const HsiPlantOptions o = binder().apply(kId, call.settings);
+    sample.cloud.validate(kId);
+    const HsiSplit split = hsi_plant_split(sample.cloud, o);
+    PointCloud plant = sample.cloud.subset(split.plant);
+    sample.parts[kPartNonPlant] = sample.cloud.subset(split.non_plant);
+    sample.parts[kPartHsiAmbiguous] = sample.cloud.subset(split.ambiguous);
+    const std::size_t total = sample.cloud.size();
+    sample.cloud = std::move(plant);
+    report.values["plant_points"] = static_cast<double>(split.plant.size());
+    report.values["non_plant_points"] = static_cast<double>(split.non_plant.size());
+    report.values["ambiguous_points"] = static_cast<double>(split.ambiguous.size());
+    report.values["both_points"] = static_cast<double>(split.both);
+    report.notes.push_back(fmt::format("{}: {} plant, {} non-plant, {} ambiguous of {} points ({} in both; colours "
+                                       "smoothed over {} m)",
+                                       kId, split.plant.size(), split.non_plant.size(), split.ambiguous.size(), total,
+                                       split.both, o.smooth_radius));
+  };
+  registry.add(std::move(s));
 }
 
 }  // namespace tb

@@ -68,6 +68,14 @@
 
 namespace tb {
 
+class StageRegistry;
+
+// The part filter.hsi_plant leaves beside the plant (which becomes the
+// sample's cloud): the points of eq. 2. Points of neither model go to
+// kPartHsiAmbiguous.
+inline constexpr const char* kPartNonPlant = "non_plant";
+inline constexpr const char* kPartHsiAmbiguous = "hsi_ambiguous";
+
 // H in [0, 1), S and I in [0, 1].
 struct Hsi {
   double h = 0.0, s = 0.0, i = 0.0;
@@ -116,5 +124,10 @@ struct HsiSplit {
 // The colours the test sees: each point's weighted mean RGB over the points
 // within `radius` (see above); radius 0 returns the raw colours.
 [[nodiscard]] std::vector<Eigen::Vector3f> smoothed_colours(const PointCloud& cloud, double radius);
+
+// The stage: the sample's cloud becomes the plant (eq. 1), parts
+// "non_plant" (eq. 2) and "hsi_ambiguous" (neither) are set; colours,
+// normals and labels travel with their points.
+void register_filter_hsi_plant(StageRegistry& registry);
 
 }  // namespace tb

@@ -1,10 +1,16 @@
-// Registration of lettuce-kinect's segmentation stages (2.3 HSI plant /
-// non-plant models, 2.5 pot cone fit with soil and in-pot segmentation):
-// filled in as they are written.
+// Registration of lettuce-kinect's segmentation stages: filter.hsi_plant
+// (2.3, HSI plant / non-plant models) and seg.pot_cone (2.5, pot cone fit
+// with soil and in-pot segmentation). Each lives in its own header/source
+// pair.
 #include "methods/stage.hpp"
+#include "methods/stage/lettuce_hsi.hpp"
+#include "methods/stage/pot_cone.hpp"
 
 namespace tb {
 
-void register_lettuce_stages(StageRegistry&) {}
+void register_lettuce_stages(StageRegistry& registry) {
+  register_filter_hsi_plant(registry);
+  register_seg_pot_cone(registry);
+}
 
 }  // namespace tb

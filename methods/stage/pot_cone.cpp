@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "methods/stage.hpp"
+#include "methods/stage/lettuce_hsi.hpp"
 
 namespace tb {
 namespace {
@@ -91,6 +93,31 @@ double rms_of(std::span<const Vec3> pts, const std::vector<std::size_t>& idx, co
     s += e * e;
   }
   return std::sqrt(s / static_cast<double>(idx.size()));
+}
+
+const OptionBinder<PotConeOptions>& binder() {
+  static const OptionBinder<PotConeOptions> b = [] {
+    OptionBinder<PotConeOptions> o;
+    const std::string paper = "lettuce-kinect 2.5";
+    o.option("z1", &PotConeOptions::z1, -10.0, 10.0, "m", "height of the lower pot sample C1", paper);
+    o.option("z2", &PotConeOptions::z2, -10.0, 10.0, "m", "height of the upper pot sample C2 (> z1)", paper);
+    o.option("dz", &PotConeOptions::dz, 1e-6, 1.0, "m", "half-height of each pot sample", paper);
+    o.option("shrink", &PotConeOptions::shrink, 1e-6, 1.0, "", "eta: shrinking coefficient of the adjusted cone",
+             paper + ", eq. 4");
+    o.option("soil_z_min", &PotConeOptions::soil_z_min, -10.0, 10.0, "m", "zs1: lowest soil z", paper + ", eq. 6");
+    o.option("soil_z_max", &PotConeOptions::soil_z_max, -10.0, 10.0, "m", "zs2: highest soil z", paper + ", eq. 6");
+    o.option("plant_z_min", &PotConeOptions::plant_z_min, -10.0, 10.0, "m", "zp1: lowest in-pot plant z",
+             paper + ", eq. 7");
+    o.option("plant_z_max", &PotConeOptions::plant_z_max, -10.0, 10.0, "m", "zp2: highest in-pot plant z",
+             paper + ", eq. 7");
+    o.option("outlier_trim", &PotConeOptions::outlier_trim, 0.0, 100.0, "",
+             "circle samples beyond this many robust sds are dropped and the circle refitted; 0 = plain fit",
+             "ours: flying pixels behind the pot's silhouette pull a plain fit out by 5-26 mm on raw synthetic scans");
+    o.option("min_circle_points", &PotConeOptions::min_circle_points, 3, 1e9, "count",
+             "fewest points in C1 or C2", "ours: a circle needs 3; 10 so that stray points do not pass for the pot");
+    return o;
+  }();
+  return b;
 }
 
 }  // namespace
@@ -199,6 +226,47 @@ PotSegmentation segment_pot_cone(std::span<const Vec3> non_plant, std::span<cons
       seg.in_pot_plant.push_back(i);
   }
   return seg;
+}
+
+void register_seg_pot_cone(StageRegistry& registry) {
+  Stage s;
+  s.id = kId;
+  s.citation = {"lettuce-kinect", "2.5, eq. 3-7"};
+  s.summary = "pot cone from two circle fits of the non-plant points; soil and in-pot plant inside the shrunk cone "
+              "(parts soil, in_pot_plant, pot)";
+  s.options = binder().specs();
+  s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
+    const PotConeOptions o = binder().apply(kId, call.settings);
+    const auto it = sample.parts.find(kPartNonPlant);
+    if (it == sample.parts.end())
+      fail(fmt::format("{}: the sample has no '{}' part: run filter.hsi_plant first", kId, kPartNonPlant));
+    if ((sample.frame.up - Vec3::UnitZ()).norm() > 1e-9)
+      fail(fmt::format("{}: needs the turntable frame, z up with the pot bottom at z = 0; the sample's up is ({}, {}, "
+                       "{})",
+                       kId, sample.frame.up.x(), sample.frame.up.y(), sample.frame.up.z()));
+    const PointCloud& non_plant = it->second;
+    const PotSegmentation seg = segment_pot_cone(non_plant.points, sample.cloud.points, o);
+    const PotCone& c = seg.cone;
+    sample.parts[kPartSoil] = non_plant.subset(seg.soil);
+    sample.parts[kPartPot] = non_plant.subset(seg.pot_samples);
+    sample.parts[kPartInPotPlant] = sample.cloud.subset(seg.in_pot_plant);
+    auto& v = report.values;
+    v["r1"] = c.circle1.radius, v["r2"] = c.circle2.radius;
+    v["o1_z"] = c.o1.z(), v["o2_z"] = c.o2.z();
+    v["c1_points"] = static_cast<double>(c.circle1.points), v["c1_kept"] = static_cast<double>(c.circle1.kept);
+    v["c2_points"] = static_cast<double>(c.circle2.points), v["c2_kept"] = static_cast<double>(c.circle2.kept);
+    v["c1_rms"] = c.circle1.rms, v["c2_rms"] = c.circle2.rms;
+    v["apex_x"] = c.apex.x(), v["apex_y"] = c.apex.y(), v["apex_z"] = c.apex.z();
+    v["datum_radius"] = c.datum_radius;
+    v["soil_points"] = static_cast<double>(seg.soil.size());
+    v["in_pot_plant_points"] = static_cast<double>(seg.in_pot_plant.size());
+    report.notes.push_back(fmt::format(
+        "{}: r1 = {:.4f} m at z = {:.4f} m ({} of {} points kept), r2 = {:.4f} m at z = {:.4f} m ({} of {}), apex z = "
+        "{:.4f} m; {} soil and {} in-pot plant points",
+        kId, c.circle1.radius, c.o1.z(), c.circle1.kept, c.circle1.points, c.circle2.radius, c.o2.z(),
+        c.circle2.kept, c.circle2.points, c.apex.z(), seg.soil.size(), seg.in_pot_plant.size()));
+  };
+  registry.add(std::move(s));
 }
 
 }  // namespace tb

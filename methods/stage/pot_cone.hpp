@@ -56,6 +56,14 @@
 
 namespace tb {
 
+class StageRegistry;
+
+// The parts seg.pot_cone sets (it reads "non_plant" and the sample's cloud
+// as the plant, and leaves the cloud as it is).
+inline constexpr const char* kPartSoil = "soil";                  // eq. 6, from "non_plant"
+inline constexpr const char* kPartInPotPlant = "in_pot_plant";    // eq. 7, from the cloud
+inline constexpr const char* kPartPot = "pot";                    // C1 and C2: the pot wall samples the cone was fitted to
+
 struct PotConeOptions {
   double z1 = 0.035;          // m, height of the lower sample C1, (-inf, inf) (lettuce-kinect 2.5)
   double z2 = 0.095;          // m, height of the upper sample C2, > z1 (lettuce-kinect 2.5)
@@ -112,6 +120,10 @@ struct PotSegmentation {
 // The least-squares circle through the (x, y) of points[indices] (geometric,
 // from the algebraic fit; see above), optionally trimmed. `what` names the
 // sample in error messages.
+// The stage (see the parts above). Needs the part "non_plant" (run
+// filter.hsi_plant first) and z up (the turntable frame).
+void register_seg_pot_cone(StageRegistry& registry);
+
 [[nodiscard]] HorizontalCircle fit_horizontal_circle(std::span<const Vec3> points,
                                                      const std::vector<std::size_t>& indices, double outlier_trim,
                                                      const char* what);

@@ -30,6 +30,7 @@
 #include "methods/height/lettuce_height.hpp"
 #include "methods/stage/lettuce_hsi.hpp"
 #include "methods/stage/pot_cone.hpp"
+#include "synthetic/presets.hpp"
 
 namespace {
 
@@ -205,8 +206,33 @@ void BM_lettuce_heights(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
+// One synthetic lettuce-kinect scan (day 49, 18 Kinect views merged, about
+// 370k points): the stages at a real scan's density.
+const tb::SyntheticSample& lettuce_scan() {
+  static const tb::SyntheticSample s = tb::make_sample(tb::find_preset("lettuce-kinect"), 3, 1);
+  return s;
+}
+
+void BM_filter_hsi_plant_lettuce_scan(benchmark::State& state) {
+  const auto& s = lettuce_scan();
+  tb::HsiPlantOptions o;
+  o.smooth_radius = state.range(0) ? 0.004 : 0.0;
+  for (auto _ : state) benchmark::DoNotOptimize(tb::hsi_plant_split(s.scan, o).plant.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.scan.size()));
+}
+
+void BM_seg_pot_cone_lettuce_scan(benchmark::State& state) {
+  const auto& s = lettuce_scan();
+  const auto split = tb::hsi_plant_split(s.scan);
+  const auto non_plant = s.scan.subset(split.non_plant), plant = s.scan.subset(split.plant);
+  for (auto _ : state) benchmark::DoNotOptimize(tb::segment_pot_cone(non_plant.points, plant.points).soil.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(s.scan.size()));
+}
+
 }  // namespace
 
+BENCHMARK(BM_filter_hsi_plant_lettuce_scan)->ArgName("smoothed")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_seg_pot_cone_lettuce_scan)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_filter_hsi_plant_raw)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_filter_hsi_plant_smoothed)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_pcl_hsv_threshold)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
