@@ -1,0 +1,71 @@
+// volume.alpha_shape: the volume of the 3-D alpha shape of a plant's points
+// (CGAL Alpha_shape_3, regularized: the Delaunay tetrahedra whose
+// circumscribing ball is no larger than alpha, without the dangling
+// lower-dimensional parts; volume = the sum of those tetrahedra). Not in
+// the five papers: a common "concave hull" baseline between the points
+// themselves (alpha -> 0: no volume) and the convex hull (alpha -> infinity).
+//
+// Trait: volume_envelope: the space the canopy encloses, down to gaps of
+// about alpha. Measured (tests/methods/volume_alpha_shape_test.cpp): on a
+// day-71 lettuce's samples it rises from a shell (0.3 % of the envelope at
+// 2 mm) through 40 % at the default 2 cm (the gaps between neighbouring
+// leaves filled, the rosette's bowl and the air around it not) and 79 % at
+// 5 cm to the hull (99.9 % of it at 2 m: flat slivers on the hull's
+// boundary have circumradii beyond any alpha short of 100 m). A
+// single-sided leaf has no inside: noise-free it encloses nothing, with
+// noise of sd sigma it encloses the slab the noise spans (4.3 sigma at
+// 0.5 mm, alpha 2 cm): a noise measure, not a leaf volume. On a cubic
+// lattice it is exact on either side of the cells' circumradius (0, then
+// the cube); on volume samples of a ball and a cylinder it grows
+// monotonically with alpha and holds 96-98 % of the hull at three sample
+// spacings.
+//
+// alpha is given as a radius (m); CGAL's alpha is its square. alpha = 0
+// asks CGAL for its "optimal" alpha: the smallest for which every point is
+// on the boundary or inside and the shape is one solid component
+// (find_optimal_alpha(1)); on a ball's volume samples that is 1.3 sample
+// spacings and still porous (92.5 % of the hull).
+//
+// Cost (tests/bench/plant_area_bench.cpp, 2 cores, lettuce canopy): 88 ms
+// at 10k points, 1.9 s at 100k, 33 s at 1M (CGAL's Delaunay and the alpha
+// values of every simplex); PCL's ConcaveHull (qhull, the boundary only)
+// 0.25 s, 4.0 s, 64 s.
+//
+// Preconditions: at least 4 points, not coplanar.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "methods/method.hpp"
+
+namespace tb {
+
+struct AlphaShapeOptions {
+  // m: radius of the alpha ball; 0 = CGAL's optimal alpha for one solid
+  // component. [0, 100]. Ours: 0.02, above the gaps between a lettuce's
+  // neighbouring leaves (mm to cm) and well below the rosette's 10-40 cm:
+  // 40 % of a day-71 lettuce's hull (the sweep in the tests).
+  double alpha = 0.02;
+  bool blades_only = false;  // labelled clouds: leaves only (plant_points.hpp; ours)
+};
+
+struct AlphaShapeResult {
+  double volume = 0.0;            // m³, sum of the interior tetrahedra
+  double alpha = 0.0;             // m, the radius used (the optimal one when asked for 0)
+  std::size_t solid_components = 0;
+  std::size_t interior_cells = 0;
+};
+
+// Throws tb::Error naming volume.alpha_shape on fewer than 4 points or
+// coplanar points, or on alpha out of range.
+[[nodiscard]] AlphaShapeResult volume_alpha_shape(std::span<const Vec3> points, const AlphaShapeOptions& options = {});
+
+// The volume at each of `alphas` (radii, m, > 0) from one triangulation: for sweeps.
+[[nodiscard]] std::vector<double> alpha_shape_volumes(std::span<const Vec3> points, const std::vector<double>& alphas);
+
+void register_volume_alpha_shape(Registry& registry);
+
+}  // namespace tb
