@@ -358,6 +358,12 @@ ExperimentSpec read_experiment(const fs::path& path) {
       s.metric = get<std::string>(n, "metric", path, "mape");
       s.method = get<std::string>(n, "method", path, "");
       s.option = get<std::string>(n, "option", path, "");
+      s.settings = get<std::map<std::string, std::map<std::string, std::string>>>(n, "settings", path, {});
+      for (const auto& [id, kv] : s.settings) {
+        const Method* m = builtin_registry().find(id);
+        if (!m) bad(path, "sweeps." + s.name + ".settings." + id, "unknown method id");
+        validate_settings(id, m->options, Settings(kv.begin(), kv.end()));
+      }
       if (s.name.empty()) bad(path, "sweeps.name", "required");
       const std::string key = "sweeps." + s.name;
       if (s.parameter != "noise_mm" && s.parameter != "density_per_mm2" && s.parameter != "keep_fraction" &&
@@ -429,8 +435,17 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
         RunOptions ro;
         ro.seed = e.seed;
         ro.jobs = ctx.jobs;
-        for (const auto& [id, kv] : e.settings) ro.settings[id] = Settings(kv.begin(), kv.end());
         const auto methods = builtin_registry().match(sw.method);
+        // The settings of the swept methods only (a run refuses settings
+        // for methods it does not run).
+        const auto swept = [&](const std::string& id) {
+          return std::any_of(methods.begin(), methods.end(), [&](const Method* m) { return m->id == id; });
+        };
+        for (const auto& [id, kv] : e.settings)
+          if (swept(id)) ro.settings[id] = Settings(kv.begin(), kv.end());
+        for (const auto& [id, kv] : sw.settings)
+          if (swept(id))
+            for (const auto& [k, v] : kv) ro.settings[id][k] = v;
         for (const Method* m : methods) ro.settings[m->id][sw.option] = fmt::format("{}", value);
         const RunResult r = run_methods(ds, methods, ro);
         BootstrapOptions bo;
@@ -452,7 +467,10 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
       so.extra_noise_sd = (sw.parameter == "noise_mm" ? value : sw.noise_mm) * 1e-3;
       so.ideal_density = (sw.parameter == "density_per_mm2" ? value : sw.density_per_mm2) * 1e6;
       so.keep_fraction = sw.parameter == "keep_fraction" ? value : sw.keep_fraction;
-      const auto c = synth_and_run(e, dir / "runs" / fmt::format("{}_{}", sw.parameter, value), so, ctx,
+      ExperimentSpec with = e;
+      for (const auto& [id, kv] : sw.settings)
+        for (const auto& [k, v] : kv) with.settings[id][k] = v;
+      const auto c = synth_and_run(with, dir / "runs" / fmt::format("{}_{}", sw.parameter, value), so, ctx,
                                    fmt::format("{}: sweep {} = {}", e.name, sw.parameter, value));
       for (const auto& s : c.summary) {
         const double m = s.agreement.at(sw.metric).value;
@@ -466,9 +484,12 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
     write_file_atomic(dir / "sweep.csv", csv);
     if (sw.parameter == "option") {
       md += fmt::format("\n## Sweep: {} against option `{}` of `{}`\n\n", sw.metric, sw.option, sw.method);
-      md += fmt::format("The main data, the other options at their defaults; the data: "
+      std::string with;
+      for (const auto& [id, kv] : sw.settings)
+        for (const auto& [k, v] : kv) with += fmt::format(", `{}` {} = {}", id, k, v);
+      md += fmt::format("The main data, the other options as in the main run{}; the data: "
                         "[sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",
-                        sw.name, sw.name);
+                        with, sw.name, sw.name);
     } else {
       md += fmt::format("\n## Sweep: {} against {}\n\n", sw.metric, sw.parameter);
       md += fmt::format("Sensor {}, {} samples per value; the data: [sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",

@@ -47,6 +47,7 @@
 //       method: area.gpt_mesh
 //       option: mu
 //       values: [2.5, 5, 10]
+//       settings: {area.gpt_mesh: {mls_radius: 0}}   # over the experiment's, this sweep only
 #pragma once
 
 #include <cstdint>
@@ -71,6 +72,7 @@ struct SweepSpec {
   int count = 0;  // 0: the experiment's
   std::string metric = "mape";
   std::string method, option;  // parameter "option": a method glob and its option
+  std::map<std::string, std::map<std::string, std::string>> settings;  // over the experiment's, this sweep only
 };
 
 struct PublishedSpec {

@@ -20,3 +20,9 @@ endif()
 # The toolchain check links every package the set-up installs.
 target_link_libraries(tb_tests PRIVATE CGAL::CGAL OpenMeshCore embree nanoflann::nanoflann yaml-cpp
   opencv_core opencv_imgproc TBB::tbb PNG::PNG)
+
+# The accuracy gate: the main job against results/baselines/builtin.
+add_test(NAME accuracy_baseline
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_baseline.sh $<TARGET_FILE:traitbench>
+                 ${PROJECT_SOURCE_DIR}/results/baselines/builtin)
+set_tests_properties(accuracy_baseline PROPERTIES TIMEOUT 600)

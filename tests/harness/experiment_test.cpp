@@ -110,13 +110,15 @@ TEST(Experiment, OptionSweepGroupsAndFits) {
          "ref,measured_area,reference_area,linear,y = x,0.99,1.0,cm2,9\n"
          "ref,measured_mass,reference_mass,power,y = x^2,0.9,1.0,g,9\n";
   const auto file = write(d, "x.yaml",
-                          "name: tiny\npreset: eggplant-kinect\ncount: 4\nseed: 3\nmethods: lw.boundary_polygon\n"
-                          "bootstrap: 20\nsettings: {lw.boundary_polygon: {strip_width: 0.003}}\n"
+                          "name: tiny\npreset: eggplant-kinect\ncount: 4\nseed: 3\nmethods: 'lw.boundary_polygon,lw.cross_section'\n"
+                          "bootstrap: 20\nsettings: {lw.boundary_polygon: {strip_width: 0.003}, lw.cross_section: {bin_width: 0}}\n"
                           "published:\n  - {file: groups.csv, metric: laa, column: published_mean_laa_pct,\n"
                           "     trait: leaf_area, group: '{g}', per_item: true, method_prefix: 'lw.'}\n"
                           "fits: {file: fits.csv, relation: ref, map: {measured_area: lw.boundary_polygon/leaf_area}}\n"
                           "sweeps:\n  - {name: strips, parameter: option, method: lw.boundary_polygon, option: strip_width,\n"
-                          "     values: [0.001, 0.02], metric: mape}\n");
+                          "     values: [0.001, 0.02], metric: mape}\n"
+                          "  - {name: strips_fine, parameter: option, method: lw.boundary_polygon, option: min_strip_spacings,\n"
+                          "     values: [0, 2], settings: {lw.boundary_polygon: {strip_width: 0.001}}}\n");
   ExperimentContext ctx;
   ctx.paper_tables = tables;
   const auto out = d.path() / "out";
@@ -140,4 +142,5 @@ TEST(Experiment, OptionSweepGroupsAndFits) {
   EXPECT_NE(by_trait["leaf_area"][0], by_trait["leaf_area"][1]);
   EXPECT_TRUE(fs::exists(out / "sweeps/strips/leaf_area.png"));
   EXPECT_FALSE(fs::exists(out / "sweeps/strips/runs"));  // no new data for an option sweep
+  EXPECT_NE(md.find("as in the main run, `lw.boundary_polygon` strip_width = 0.001"), std::string::npos) << md;
 }

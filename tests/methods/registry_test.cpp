@@ -119,7 +119,11 @@ TEST(Options, SettingsParseKeyEqualsValue) {
 TEST(Registry, BuiltinCatalogueIsRegisteredAndCited) {
   const auto& reg = builtin_registry();
   for (const char* id : {"lw.pca_box", "angle.pca_normal", "lw.geodesic_dijkstra", "lw.geodesic_astar", "lw.geodesic_dijkstra_smoothed",
-                         "lw.cross_section", "lw.cutting_plane", "lw.boundary_polygon", "lw.chord"}) {
+                         "lw.cross_section", "lw.cutting_plane", "lw.boundary_polygon", "lw.chord",
+                         "area.gpt_mesh", "area.projection_2d", "area.facet_delaunay", "area.boundary_polygon",
+                         "perimeter.boundary_edges", "area.mesh_total", "area.projected_grid", "volume.tetra_grid",
+                         "volume.convex_hull", "volume.alpha_shape", "height.relative", "height.absolute_soil",
+                         "height.absolute_plant_bottom"}) {
     const Method* m = reg.find(id);
     ASSERT_NE(m, nullptr) << id;
     EXPECT_FALSE(m->citation.section.empty()) << id;

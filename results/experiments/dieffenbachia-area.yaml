@@ -1,0 +1,33 @@
+# mvs-ornamentals III-D-3, Table I: leaf area accuracy (LAA) of every leaf of
+# Dieffenbachia samples 1 and 2 (10 and 8 leaves), multi-view stereo, by the
+# paper's three area methods; its per-sample averages beside ours. Then the
+# parameter sweeps the issue asks for (GPT mu, neighbours and smoothing; the
+# facet triangle filter lambda; the outline's alpha) and a noise sweep.
+name: dieffenbachia-area
+description: Leaf area of Dieffenbachia picta samples 1 and 2 (10 / 8 leaves) from multi-view stereo (mvs-ornamentals III-A, III-D-3, Table I), every leaf-area method.
+preset: dieffenbachia-mvs
+count: 2
+seed: 1
+methods: "area.gpt_mesh,area.projection_2d,area.facet_delaunay,area.boundary_polygon,perimeter.boundary_edges"
+settings:
+  area.facet_delaunay: {facet_radius: 0.060}   # mvs-ornamentals III-D-3, Dieffenbachia
+published:
+  file: mvs-ornamentals_table1_averages.csv
+  metric: laa
+  column: published_mean_laa_pct
+  trait: leaf_area
+  group: "sample_{sample}"
+  per_item: true
+  method_prefix: "area."
+sweeps:
+  - {name: gpt_mu, parameter: option, method: area.gpt_mesh, option: mu, values: [2.5, 3.5, 5, 10, 20], metric: mape}
+  - {name: gpt_neighbours, parameter: option, method: area.gpt_mesh, option: max_neighbours, values: [25, 50, 100, 200, 400], metric: mape}
+  - {name: gpt_mls, parameter: option, method: area.gpt_mesh, option: mls_radius, values: [0, 0.002, 0.004, 0.008, 0.016], metric: mape}
+  - {name: facet_lambda, parameter: option, method: area.facet_delaunay, option: lambda, values: [1.5, 2, 3, 5, 10, 100], metric: mape}
+  - {name: outline_alpha, parameter: option, method: area.projection_2d, option: alpha_spacings, values: [1, 2, 3, 5, 10, 30], metric: mape}
+  - name: noise
+    parameter: noise_mm
+    values: [0, 0.25, 0.5, 1, 2]
+    sensor: ideal
+    density_per_mm2: 1
+    metric: mape

@@ -1,0 +1,33 @@
+# lettuce-kinect 2.6-3, Table 3: total leaf area, projected leaf area and
+# volume of butter lettuce at its 7 weekly stages (63 pots, 9 per stage),
+# Kinect v2, 18 views. The plant methods see the plant's own points (perfect
+# segmentation: the segmentation stages are measured with the whole-plant
+# pipelines). Each quantity's reference is fitted as a function of the
+# measurement by the paper's model; its R² beside ours. 21 plants (3 per
+# stage) rather than the paper's 63: the paper's overlapping tetrahedra
+# (tetrahedra: 1, ~13 s per plant here) make 63 plants and the sweeps too
+# long for one sitting; the fits need no more.
+name: lettuce-growth
+description: Total and projected leaf area and volume of 63 lettuce plants at 7 stages, Kinect v2, 18 views (lettuce-kinect 2.6, Table 3), plant-level area and volume methods.
+preset: lettuce-kinect
+count: 21
+seed: 1
+plant_cloud: organs
+methods: "area.mesh_total,area.projected_grid,volume.*"
+settings:
+  volume.tetra_grid: {tetrahedra: 1}   # the paper's overlapping tetrahedra (2.6.3, Figure 10a)
+fits:
+  file: lettuce-kinect_table3_fits.csv
+  relation: reference_kinect
+  map:
+    kinect_relative_height: height.relative/height_relative
+    kinect_absolute_height_soil: height.absolute_soil/height_absolute
+    kinect_absolute_height_plant_bottom: height.absolute_plant_bottom/height_absolute
+    kinect_total_leaf_area: area.mesh_total/total_leaf_area
+    kinect_projected_leaf_area: area.projected_grid/projected_leaf_area
+    kinect_volume: volume.tetra_grid/volume_tissue
+sweeps:
+  - {name: proj_precision, parameter: option, method: area.projected_grid, option: proj_area_precision, values: [0.0005, 0.001, 0.002, 0.004, 0.008], metric: mape}
+  - {name: volume_precision, parameter: option, method: volume.tetra_grid, option: volume_precision, values: [0.0005, 0.001, 0.002, 0.004], metric: mape, settings: {volume.tetra_grid: {tetrahedra: 0}}}
+  - {name: tetra_edge, parameter: option, method: volume.tetra_grid, option: tetra_edge_length, values: [0.004, 0.006, 0.008, 0.012, 0.016], metric: mape, settings: {volume.tetra_grid: {tetrahedra: 0}}}
+  - {name: alpha, parameter: option, method: volume.alpha_shape, option: alpha, values: [0.005, 0.01, 0.02, 0.04, 0.08], metric: mape}
