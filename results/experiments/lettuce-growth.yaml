@@ -8,7 +8,7 @@
 # (tetrahedra: 1, ~13 s per plant here) make 63 plants and the sweeps too
 # long for one sitting; the fits need no more.
 name: lettuce-growth
-description: Total and projected leaf area and volume of 63 lettuce plants at 7 stages, Kinect v2, 18 views (lettuce-kinect 2.6, Table 3), plant-level area and volume methods.
+description: Total and projected leaf area and volume of 21 lettuce plants (3 per stage) at 7 stages, Kinect v2, 18 views (lettuce-kinect 2.6, Table 3), plant-level area and volume methods.
 preset: lettuce-kinect
 count: 21
 seed: 1
