@@ -319,6 +319,8 @@ ExperimentSpec read_experiment(const fs::path& path) {
       if (!find_metric(ps.metric)) bad(path, "published.metric", "unknown metric '" + ps.metric + "'");
       if (!ps.trait.empty() && !find_trait(ps.trait)) bad(path, "published.trait", "unknown trait '" + ps.trait + "'");
       if (ps.per_item && ps.group.empty()) bad(path, "published.per_item", "needs published.group");
+      if (ps.per_item && ps.metric != "laa" && ps.metric != "mape")
+        bad(path, "published.per_item", "per-sample values exist for laa and mape only, not " + ps.metric);
       e.published.push_back(std::move(ps));
     }
   }

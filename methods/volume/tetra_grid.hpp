@@ -6,19 +6,20 @@
 // tetrahedron times the spacing cubed, V = N_V * Δd_V³.
 //
 // Which tetrahedra (option `tetrahedra`):
-//   1 = every four vertices pairwise closer than TetraEdgeLength: the
-//       paper's own reading. It builds "overlapped tetrahedrons ... rather
+//   1 = every four vertices pairwise closer than TetraEdgeLength (default:
+//       the paper's reading). It builds "overlapped tetrahedrons ... rather
 //       than using a subdivision method ... to involve all points" (Figure
 //       10a: P1P2P3P4 and P1P2P3P5 both kept), and its grid counting exists
 //       because the union of such overlapping tetrahedra has no simple
 //       volume. There are ~ 200 such 4-cliques per mesh vertex.
 //   0 = the Delaunay tetrahedra of the vertices with all edges shorter than
-//       TetraEdgeLength (default; ours): a subdivision, so a subset of the
-//       paper's union, and 10-50 times faster. On ideal lettuce samples the
-//       paper's set gives 20-30 % more volume (tests/methods/
-//       volume_tetra_grid_test.cpp); on a 165k-point lettuce it takes 10.8 s
-//       against 0.87 s, over the 10 s budget, hence the default.
-//
+//       TetraEdgeLength (ours): a subdivision, so a subset of the paper's
+//       union, and 10-50 times faster. On ideal lettuce samples the paper's
+//       set gives 20-30 % more volume (tests/methods/
+//       volume_tetra_grid_test.cpp); on a 100k-point lettuce the paper's
+//       set takes 2.5-5 s, on a 165k-point one 10.8 s against 0.87 s.
+//       The measurements below marked "(Delaunay set)" use 0.
+
 // Trait: volume_tissue, as declared by the paper, which fits this volume
 // against the water the cut leaves displace (2.7) and calls it the
 // plant's volume. What it measures is neither tissue nor envelope: the
@@ -26,7 +27,7 @@
 // shell along them, as thick as the points' spread across the surface
 // (noise, two layers of a leaf seen from both sides) and the curvature,
 // plus the gaps between surfaces closer than TetraEdgeLength (a lettuce
-// head's stacked leaves). Measured (volume_tetra_grid_test.cpp): an exactly
+// head's stacked leaves). Measured (volume_tetra_grid_test.cpp, Delaunay set): an exactly
 // flat leaf has no volume (coplanar: an error); bent onto an arc of radius
 // 10 cm, 0.025 mm thick (0.053 mm at 5 cm); 0.24 mm with 0.5 mm noise; two
 // layers 3-6 mm apart fill 0.9 of the gap, 10 mm apart nothing; the
@@ -81,9 +82,9 @@ struct TetraGridOptions : PlantMeshOptions {
   // VolumePrecision, m: lattice spacing. [1e-5, 0.05]. lettuce-kinect 2.6.3,
   // Figure 9b, Table 2: 0.0005.
   double volume_precision = 0.0005;
-  // Which tetrahedra: 0 Delaunay subset (ours, default: the paper's set is
-  // 10-50 times slower), 1 all 4-cliques (the paper's reading). See above.
-  int tetrahedra = 0;
+  // Which tetrahedra: 1 all 4-cliques (the paper's reading, default), 0
+  // the Delaunay subset (ours, 10-50 times faster). See above.
+  int tetrahedra = 1;
   // count: the all-cliques reading refuses (throws) rather than enumerate
   // more tetrahedra than this (ours: 2e8 is 4-7 min on 2 cores, at
   // 0.5-0.75 M tetrahedra/s on lettuce meshes). [1, 1e10].

@@ -15,7 +15,7 @@ seed: 1
 plant_cloud: organs
 methods: "area.mesh_total,area.projected_grid,volume.*"
 settings:
-  volume.tetra_grid: {tetrahedra: 1}   # the paper's overlapping tetrahedra (2.6.3, Figure 10a)
+  volume.tetra_grid: {tetrahedra: 1}   # the paper's overlapping tetrahedra (2.6.3, Figure 10a; the default, stated)
 fits:
   file: lettuce-kinect_table3_fits.csv
   relation: reference_kinect

@@ -202,7 +202,9 @@ void BM_cgal_exact_projected_union(benchmark::State& state) {
 
 void BM_volume_tetra_grid(benchmark::State& state) {
   const auto& pts = points_of(state);
-  for (auto _ : state) benchmark::DoNotOptimize(tb::volume_tetra_grid(pts).volume);
+  tb::TetraGridOptions delaunay;  // the README's timings: the Delaunay set
+  delaunay.tetrahedra = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(tb::volume_tetra_grid(pts, delaunay).volume);
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 

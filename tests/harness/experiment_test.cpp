@@ -76,6 +76,11 @@ TEST(Experiment, FilesAreReadStrictly) {
                                                        "published: {file: f.csv, per_item: true}\n"));
             }).find("needs published.group"),
             std::string::npos);
+  EXPECT_NE(message_of([&] {
+              (void)read_experiment(write(d, "p.yaml", "name: x\npreset: eggplant-kinect\n"
+                                                       "published: {file: f.csv, metric: r2, group: g, per_item: true}\n"));
+            }).find("laa and mape only, not r2"),
+            std::string::npos);
   EXPECT_THROW((void)read_experiment(d.path() / "missing.yaml"), Error);
 }
 

@@ -185,21 +185,23 @@ TEST(VolumeTetraGrid, GridConvergesToTheExactUnionVolume) {
 // fill the gap between them: 0.9 x the gap for gaps of 3-6 mm, nothing
 // beyond TetraEdgeLength (10 mm).
 TEST(VolumeTetraGrid, OnLeavesItMeasuresAShellNotTissue) {
+  TetraGridOptions delaunay;  // the measurements of the header's Delaunay set
+  delaunay.tetrahedra = 0;
   EllipseLeafSpec e;
   e.semi_length = 0.06;
   e.semi_width = 0.03;
   e.points = 20000;
   const double area = kPi * 0.06 * 0.03;
-  const auto flat = message_of([&] { (void)volume_tetra_grid(make_ellipse_leaf(e, "flat").cloud.points); });
+  const auto flat = message_of([&] { (void)volume_tetra_grid(make_ellipse_leaf(e, "flat").cloud.points, delaunay); });
   EXPECT_EQ(flat.substr(0, 23), "volume.tetra_grid: the ");
   EXPECT_NE(flat.find(" points are coplanar: no tetrahedron has volume"), std::string::npos);
   e.inclination_deg = 30;
   e.azimuth_deg = 20;
-  EXPECT_LT(volume_tetra_grid(make_ellipse_leaf(e, "tilted").cloud.points).volume / area, 1e-7);
+  EXPECT_LT(volume_tetra_grid(make_ellipse_leaf(e, "tilted").cloud.points, delaunay).volume / area, 1e-7);
   e.bend_radius = 0.1;
-  const double bent10 = volume_tetra_grid(make_ellipse_leaf(e, "bent").cloud.points).volume / area;
+  const double bent10 = volume_tetra_grid(make_ellipse_leaf(e, "bent").cloud.points, delaunay).volume / area;
   e.bend_radius = 0.05;
-  const double bent5 = volume_tetra_grid(make_ellipse_leaf(e, "bent").cloud.points).volume / area;
+  const double bent5 = volume_tetra_grid(make_ellipse_leaf(e, "bent").cloud.points, delaunay).volume / area;
   EXPECT_GT(bent10, 0.0);
   EXPECT_LT(bent10, 5e-5);  // the leaf's own tissue would be 0.3-0.6 mm
   EXPECT_NEAR(bent5 / bent10, 2.0, 0.3);
@@ -213,7 +215,7 @@ TEST(VolumeTetraGrid, OnLeavesItMeasuresAShellNotTissue) {
     const auto q = make_ellipse_leaf(top, "top").cloud.points;
     p.insert(p.end(), q.begin(), q.end());
     const double normal_gap = gap * std::cos(30 * kPi / 180);  // the layers are tilted by 30°: the gap is vertical
-    const double thickness = volume_tetra_grid(p).volume / area;
+    const double thickness = volume_tetra_grid(p, delaunay).volume / area;
     if (gap < 0.008) {
       EXPECT_NEAR(thickness / normal_gap, 0.9, 0.05) << gap;
     } else {
@@ -243,9 +245,11 @@ TEST(VolumeTetraGrid, LettuceMeasuresItsShellAgainstTheTissueVolume) {
   std::vector<std::int32_t> faces;
   const auto cloud = sample_faces(plant.scene, 1e6, 3, faces, &keep);
   const double tissue = plant.truth.at(Trait::VolumeTissue);
-  const auto d = volume_tetra_grid(cloud.points);
-  TetraGridOptions all;
-  all.tetrahedra = 1;
+  TetraGridOptions delaunay;
+  delaunay.tetrahedra = 0;
+  const auto d = volume_tetra_grid(cloud.points, delaunay);
+  TetraGridOptions all;  // the default: the paper's overlapping set
+  EXPECT_EQ(all.tetrahedra, 1);
   const auto c = volume_tetra_grid(cloud.points, all);
   EXPECT_NEAR(d.volume / tissue, 1.27, 0.1);
   EXPECT_NEAR(c.volume / d.volume, 1.30, 0.05);
