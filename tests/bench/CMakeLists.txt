@@ -4,3 +4,4 @@ find_package(benchmark REQUIRED)
 file(GLOB TB_BENCH_SOURCES CONFIGURE_DEPENDS *_bench.cpp)
 add_executable(tb_bench ${TB_BENCH_SOURCES})
 target_link_libraries(tb_bench PRIVATE tb_harness tb_warnings tb_pcl benchmark::benchmark_main fmt::fmt)
+target_include_directories(tb_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)  # tests/support

@@ -50,29 +50,11 @@
 #include "synthetic/plant_truth.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/sensor_ideal.hpp"
+#include "support/quiet_stderr.hpp"
+
+using tb::test::QuietStderr;
 
 namespace {
-
-// qhull (through PCL) prints its statistics to stderr when asked for the
-// volume; silenced for the duration of one call.
-class QuietStderr {
- public:
-  QuietStderr() : saved_(dup(2)) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 2);
-    close(null);
-  }
-  ~QuietStderr() {
-    std::fflush(stderr);
-    dup2(saved_, 2);
-    close(saved_);
-  }
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-
- private:
-  int saved_;
-};
 
 bool plant_label(int l) { return tb::organ::is_leaf(l) || l == tb::organ::stem || l == tb::organ::petiole; }
 

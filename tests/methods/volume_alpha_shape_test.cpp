@@ -19,32 +19,16 @@
 #include "synthetic/analytic_leaf.hpp"
 #include "synthetic/plant.hpp"
 #include "synthetic/sensor_ideal.hpp"
+#include "support/volume_shapes.hpp"
 
 using namespace tb;
+using tb::test::cubic_lattice;
+using tb::test::ball_volume;
 using tb::test::message_of;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-std::vector<Vec3> cubic_lattice(int n, double h, const Vec3& o) {
-  std::vector<Vec3> p;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k) p.push_back(o + h * Vec3(i, j, k));
-  return p;
-}
-
-// Uniform volume samples of the ball of radius R.
-std::vector<Vec3> ball_volume(double R, std::size_t n, std::uint64_t seed) {
-  Rng rng(seed);
-  std::vector<Vec3> p;
-  while (p.size() < n) {
-    const Vec3 q(rng.uniform(-R, R), rng.uniform(-R, R), rng.uniform(-R, R));
-    if (q.norm() <= R) p.push_back(q);
-  }
-  return p;
-}
 
 // Uniform volume samples of the cylinder of radius r and height h.
 std::vector<Vec3> cylinder_volume(double r, double h, std::size_t n, std::uint64_t seed) {

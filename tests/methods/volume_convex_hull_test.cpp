@@ -24,34 +24,15 @@
 #include "support/errors.hpp"
 #include "synthetic/plant.hpp"
 #include "synthetic/sensor_ideal.hpp"
+#include "support/quiet_stderr.hpp"
 
 using namespace tb;
+using tb::test::QuietStderr;
 using tb::test::message_of;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// qhull (through PCL) prints its statistics to stderr when asked for the
-// volume; silenced for the duration of one call.
-class QuietStderr {
- public:
-  QuietStderr() : saved_(dup(2)) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 2);
-    close(null);
-  }
-  ~QuietStderr() {
-    std::fflush(stderr);
-    dup2(saved_, 2);
-    close(saved_);
-  }
-  QuietStderr(const QuietStderr&) = delete;
-  QuietStderr& operator=(const QuietStderr&) = delete;
-
- private:
-  int saved_;
-};
 
 
 // Uniform points on the surface (surface = true) or in the volume of the
