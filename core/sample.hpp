@@ -4,9 +4,11 @@
 // generator write them.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/geometry.hpp"
 #include "core/traits.hpp"
@@ -31,6 +33,17 @@ struct Frame {
   Vec3 up = Vec3::UnitZ();  // unit vector
 };
 
+// One view of a multi-view scan: its points in the camera frame and the
+// pose the rig reported for it (camera -> turntable frame, z up). Synthetic
+// views also carry their true pose, so that a registration's residual can be
+// measured.
+struct ScanView {
+  PointCloud cloud;                                                // camera frame, m
+  Eigen::Isometry3d reported_pose = Eigen::Isometry3d::Identity();  // camera -> turntable
+  std::optional<Eigen::Isometry3d> true_pose;                       // synthetic views only
+  double table_angle_deg = 0.0;                                     // turntable angle of this view
+};
+
 struct Sample {
   std::string id;
   Level level = Level::Leaf;
@@ -39,6 +52,9 @@ struct Sample {
   // "non_plant", ...; see methods/stage.hpp); empty for a sample read from a file.
   std::map<std::string, PointCloud> parts;
   std::optional<TriangleMesh> mesh;   // metres
+  // The raw views the cloud was (or is to be) merged from, for registration
+  // stages; empty when the sample is a single cloud.
+  std::vector<ScanView> views;
   Frame frame;
   LengthUnit source_unit = LengthUnit::Metre;  // the unit the file was written in
   KeyPoints key_points;

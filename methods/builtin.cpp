@@ -13,6 +13,7 @@ void register_lw_geodesic_methods(Registry& registry);
 void register_area_leaf_methods(Registry& registry);
 void register_area_plant_methods(Registry& registry);
 void register_height_methods(Registry& registry);
+void register_corn_methods(Registry& registry);  // methods/stem/corn_methods.cpp: stem.*, angle.ransac_plane, angle.skeleton, height.stem, height.extent
 
 void register_builtin_methods(Registry& registry) {
   register_lw_pca_box(registry);
@@ -22,6 +23,7 @@ void register_builtin_methods(Registry& registry) {
   register_area_leaf_methods(registry);
   register_area_plant_methods(registry);
   register_height_methods(registry);
+  register_corn_methods(registry);
 }
 
 }  // namespace tb

@@ -15,6 +15,20 @@ std::string known_ids(const std::map<std::string, Stage>& stages) {
 
 }  // namespace
 
+std::string leaf_part_name(int number) { return fmt::format("leaf_{:03d}", number); }
+
+bool is_leaf_part(const std::string& name) {
+  if (name.size() <= 5 || name.compare(0, 5, "leaf_") != 0) return false;
+  for (std::size_t i = 5; i < name.size(); ++i)
+    if (name[i] < '0' || name[i] > '9') return false;
+  return true;
+}
+
+void clear_leaf_parts(Sample& sample) {
+  for (auto it = sample.parts.begin(); it != sample.parts.end();)
+    it = is_leaf_part(it->first) ? sample.parts.erase(it) : std::next(it);
+}
+
 void StageRegistry::add(Stage stage) {
   if (stage.id.empty()) fail_usage("stages: a stage has an empty id");
   if (!stage.apply) fail_usage("stages: stage " + stage.id + " has no apply function");
@@ -49,8 +63,18 @@ StageReport apply_stage(const Stage& stage, Sample& sample, const StageCall& cal
 
 // Families registered from their own files.
 void register_lettuce_stages(StageRegistry& registry);
+void register_filter_stages(StageRegistry& registry);        // methods/stage/filter_stages.cpp
+void register_registration_stages(StageRegistry& registry);  // methods/stage/registration_stages.cpp
+void register_mvs_stages(StageRegistry& registry);           // methods/stage/mvs_stages.cpp
+void register_corn_stages(StageRegistry& registry);          // methods/stage/corn_stages.cpp
 
-void register_builtin_stages(StageRegistry& registry) { register_lettuce_stages(registry); }
+void register_builtin_stages(StageRegistry& registry) {
+  register_lettuce_stages(registry);
+  register_filter_stages(registry);
+  register_registration_stages(registry);
+  register_mvs_stages(registry);
+  register_corn_stages(registry);
+}
 
 const StageRegistry& builtin_stages() {
   static const StageRegistry registry = [] {

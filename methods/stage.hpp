@@ -29,6 +29,18 @@
 
 namespace tb {
 
+// Organ parts a leaf segmentation leaves in Sample::parts: predicted leaves
+// "leaf_001", "leaf_002", ... (numbered from 1 in the stage's own order, no
+// gaps) and "stem". Their points keep the input's attributes, the true
+// labels included, so that organ matching (harness/organ_match.hpp) scores
+// every pipeline the same way. A stage that segments leaves replaces any
+// leaf parts an earlier stage left.
+inline constexpr const char* kPartStem = "stem";
+[[nodiscard]] std::string leaf_part_name(int number);      // 1 -> "leaf_001"
+[[nodiscard]] bool is_leaf_part(const std::string& name);  // "leaf_" followed by digits
+// Removes every leaf part from `sample.parts`.
+void clear_leaf_parts(Sample& sample);
+
 struct StageCall {
   Settings settings;        // key=value overrides of the stage's options
   std::uint64_t seed = 0;   // for every random choice the stage makes
