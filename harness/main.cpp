@@ -1,8 +1,9 @@
 // The traitbench command line (design.md, "Contracts"):
-//   traitbench list methods|traits|metrics|presets
+//   traitbench list methods|traits|metrics|presets|stages|pipelines
 //   traitbench measure --method ID [--set key=value ...] [--unit m|cm|mm] [--label N] FILE
 //   traitbench run [--dataset DIR] [--methods GLOB[,GLOB...]] [--out OUT] [--jobs N] [--seed S]
 //                  [--set [ID:]key=value ...] [--shard i/N]
+//   traitbench run --pipeline NAME --dataset DIR [--out OUT] [--jobs N] [--seed S] [--set [ID:]key=value ...]
 //   traitbench merge --out OUT [--dataset DIR] SHARD_OUT...
 //   traitbench synth --preset NAME [--count N] [--seed S] --out DIR [--sensor kinect_v2|sr4000|mvs|ideal]
 //                    [--write-meshes] [--write-views] [--jobs N] [--plant-cloud scene|organs]
@@ -30,10 +31,12 @@
 #include "harness/merge.hpp"
 #include "harness/metrics.hpp"
 #include "harness/outputs.hpp"
+#include "harness/pipeline.hpp"
 #include "harness/render.hpp"
 #include "harness/run.hpp"
 #include "harness/synth.hpp"
 #include "methods/method.hpp"
+#include "methods/stage.hpp"
 #include "synthetic/analytic_leaf.hpp"
 
 namespace fs = std::filesystem;
@@ -62,8 +65,19 @@ int list(const std::string& what) {
       fmt::print("{}\t{}\t{}\n", m.name, m.higher_is_better ? "higher is better" : "lower is better", m.definition);
   } else if (what == "presets") {
     for (const auto& p : all_presets()) fmt::print("{}\t{}\n", p.name, p.description);
+  } else if (what == "stages") {
+    for (const auto* s : builtin_stages().all()) fmt::print("{}\t{}\t{}\n", s->id, s->citation.text(), s->summary);
+  } else if (what == "pipelines") {
+    for (const auto& p : builtin_pipelines()) {
+      std::string steps;
+      for (const auto& st : p.steps) steps += (steps.empty() ? "" : ",") + st.stage;
+      std::string methods;
+      for (const auto& m : p.measures) methods += (methods.empty() ? "" : ",") + m.method;
+      fmt::print("{}\t{}\t{}\t{}\t{}\n", p.name, level_name(p.level), steps, methods, p.citation.text());
+    }
   } else {
-    fail_usage(fmt::format("list: unknown topic '{}' (known: methods, traits, metrics, presets)", what));
+    fail_usage(fmt::format("list: unknown topic '{}' (known: methods, traits, metrics, presets, stages, pipelines)",
+                           what));
   }
   return 0;
 }
@@ -123,7 +137,7 @@ int measure(const MeasureArgs& a) {
 }
 
 struct RunArgs {
-  std::string dataset, methods = "*", out = "traitbench-out";
+  std::string dataset, methods = "*", out = "traitbench-out", pipeline;
   std::vector<std::string> sets;
   int jobs = 0;
   std::string seed = "1";
@@ -131,7 +145,66 @@ struct RunArgs {
   int bootstrap = 2000;
 };
 
+// `run --pipeline NAME`: the paper's stages and methods on raw scans
+// (harness/pipeline.hpp). --set ID:key=value targets a stage or a method of
+// the pipeline; --set key=value every stage and method that has the key.
+int run_pipeline_command(const RunArgs& a, const std::string& command_line) {
+  const Pipeline& p = find_pipeline(a.pipeline);
+  if (a.dataset.empty()) fail_usage(fmt::format("run --pipeline {}: --dataset is required", p.name));
+  PipelineOptions opts;
+  opts.seed = parse_seed(a.seed, "--seed");
+  opts.jobs = a.jobs;
+  opts.shard = parse_shard(a.shard);
+  for (const auto& s : a.sets) {
+    const auto colon = s.find(':');
+    const auto eq = s.find('=');
+    if (colon != std::string::npos && (eq == std::string::npos || colon < eq)) {
+      add_setting(opts.settings[s.substr(0, colon)], s.substr(colon + 1));
+      continue;
+    }
+    Settings one;
+    add_setting(one, s);
+    const auto& key = one.begin()->first;
+    bool used = false;
+    const auto offer = [&](const std::string& id, const std::vector<OptionSpec>& specs) {
+      for (const auto& spec : specs)
+        if (spec.key == key) {
+          opts.settings[id][key] = one.begin()->second;
+          used = true;
+        }
+    };
+    for (const auto& st : p.steps) offer(st.stage, builtin_stages().get(st.stage).options);
+    for (const auto& m : p.measures) offer(m.method, builtin_registry().get(m.method).options);
+    if (!used) fail_usage(fmt::format("--set {}: no stage or method of pipeline {} has an option '{}'", s, p.name, key));
+  }
+  Dataset ds = read_dataset(a.dataset);
+  for (const auto& c : ds.ignored_columns) fmt::print(stderr, "note: manifest column '{}' is not used\n", c);
+  const auto result = run_pipeline(p, ds, opts);
+  ReportContext ctx;
+  ctx.title = fmt::format("traitbench pipeline {}: {}", p.name, ds.name);
+  ctx.command_line = command_line;
+  ctx.bootstrap.resamples = a.bootstrap;
+  ctx.bootstrap.seed = opts.seed;
+  ctx.extra_report = pipeline_report_md(p, result);
+  ctx.extra_files = {{"segmentation.csv", segmentation_csv(result)},
+                     {"matches.csv", matches_csv(result)},
+                     {"stages.csv", stages_csv(result)}};
+  const auto summary = write_run_outputs(a.out, result.run, ctx);
+  std::size_t failed = 0, stopped = 0;
+  for (const auto& r : result.run.rows) failed += !r.ok;
+  for (const auto& pl : result.plants) stopped += !pl.ok;
+  fmt::print("pipeline {} on {}: {} {}s ({} stopped by a stage), {} result rows ({} failed), {:.2f} s\n\n", p.name,
+             ds.name, result.plants.size(), level_name(p.level), stopped, result.run.rows.size(), failed,
+             result.run.wall_seconds);
+  fmt::print("{}", summary_table(summary));
+  fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md, {0}/segmentation.csv, "
+             "{0}/matches.csv, {0}/stages.csv\n",
+             a.out);
+  return 0;
+}
+
 int run(const RunArgs& a, const std::string& command_line) {
+  if (!a.pipeline.empty()) return run_pipeline_command(a, command_line);
   const Registry& reg = builtin_registry();
   const auto methods = reg.match(a.methods);
   RunOptions opts;
@@ -211,7 +284,7 @@ int main(int argc, char** argv) {
 
   auto* list_cmd = app.add_subcommand("list", "list methods, traits or metrics");
   std::string topic;
-  list_cmd->add_option("topic", topic, "methods | traits | metrics | presets")->required();
+  list_cmd->add_option("topic", topic, "methods | traits | metrics | presets | stages | pipelines")->required();
 
   auto* measure_cmd = app.add_subcommand("measure", "run one method on one file, print one JSON object");
   MeasureArgs ma;
@@ -228,7 +301,9 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "run methods over a dataset and score them against truth");
   RunArgs ra;
   run_cmd->add_option("--dataset", ra.dataset, "dataset folder with manifest.csv (default: built-in analytic leaves)");
-  run_cmd->add_option("--methods", ra.methods, "comma-separated method id globs")->default_val("*");
+  auto* methods_opt = run_cmd->add_option("--methods", ra.methods, "comma-separated method id globs")->default_val("*");
+  run_cmd->add_option("--pipeline", ra.pipeline, "run a named pipeline (traitbench list pipelines) on raw scans")
+      ->excludes(methods_opt);
   run_cmd->add_option("--out", ra.out, "output folder")->default_val("traitbench-out");
   run_cmd->add_option("--jobs", ra.jobs, "parallel samples (0: all cores)")->default_val(0)->check(CLI::Range(0, 1024));
   run_cmd->add_option("--seed", ra.seed, "run seed (method seeds and bootstrap derive from it)")->default_val(1);

@@ -280,6 +280,7 @@ std::string report_md(const RunResult& run, const std::vector<SummaryRow>& summa
     }
     if (shown < failed.size()) md += fmt::format("\n… and {} more in results.csv.\n", failed.size() - shown);
   }
+  md += ctx.extra_report;
   return md;
 }
 
@@ -325,6 +326,7 @@ std::vector<SummaryRow> write_run_outputs(const fs::path& out, const RunResult& 
   files.emplace_back("summary.csv", summary_csv(summary));
   files.emplace_back("summary.json", summary_json(run, summary, by_group, fits, ctx));
   files.emplace_back("report.md", report_md(run, summary, by_group, fits, ctx, plots));
+  for (const auto& f : ctx.extra_files) files.push_back(f);
 
   std::error_code ec;
   fs::create_directories(out / "plots", ec);

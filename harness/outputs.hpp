@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "harness/run.hpp"
@@ -23,6 +24,8 @@ struct ReportContext {
   std::string title = "traitbench run";
   std::string command_line;        // as typed, for replaying the run
   BootstrapOptions bootstrap;
+  std::string extra_report;  // markdown appended to report.md (a pipeline's section)
+  std::vector<std::pair<std::string, std::string>> extra_files;  // relative path, bytes: written with the rest
 };
 
 [[nodiscard]] std::string results_csv(const RunResult& run);

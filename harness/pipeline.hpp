@@ -1,0 +1,130 @@
+// Named pipelines (issue 6; methods.md "Stages that turn raw scans into
+// leaves"): a paper's sequence of stages followed by its measurements, run
+// from raw scans to per-plant and per-leaf traits with
+//   traitbench run --pipeline NAME --dataset DIR --out OUT
+//
+// What a plant pipeline run does with a dataset (a leaf pipeline runs its
+// stages and leaf methods on each leaf row instead):
+//   plants     each distinct scan file is one plant: its plant row (level
+//              plant, no label) when the manifest has one, else a plant made
+//              from the file itself (a labelled real file listed only by its
+//              leaf rows). Leaf rows of the same file (with a label) are the
+//              true leaves, and their truth scores the matched leaves.
+//   stages     applied in order to the plant sample; a step marked per_view
+//              is applied to each raw view's cloud instead (corn-tof 2.1.2
+//              filters each view before merging). A stage that throws stops
+//              that plant: its rows fail with the stage's message; the other
+//              plants go on.
+//   methods    plant-level methods measure the final plant sample (its
+//              cloud and parts); leaf-level methods measure each predicted
+//              leaf part that matched a true leaf (harness/organ_match.hpp),
+//              as a leaf Sample whose parts hold the plant's "stem" and the
+//              whole "plant" cloud for methods that need context
+//              (angle.ransac_plane's stem axis). Leaf rows carry the true
+//              leaf's sample id and truth: measurement error on matched
+//              leaves only, kept apart from matching failures, which
+//              segmentation.csv counts.
+//   outputs    the run files of design.md (results.csv, summary.csv,
+//              summary.json, report.md, plots) plus segmentation.csv (per
+//              plant: leaves true / predicted / found, point precision and
+//              recall), matches.csv (per predicted leaf), stages.csv (per
+//              plant x stage: seconds, points in and out, the stage's named
+//              values such as registration residuals), and a pipeline
+//              section in report.md.
+// Seeds: every stage and method call gets derive_seed(run seed, plant id,
+// step), so results do not depend on --jobs.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "datasets/manifest.hpp"
+#include "harness/organ_match.hpp"
+#include "harness/run.hpp"
+#include "methods/method.hpp"
+#include "methods/stage.hpp"
+
+namespace tb {
+
+struct PipelineStep {
+  std::string stage;     // stage id
+  Settings settings;     // the paper's values where they differ from the stage's defaults
+  bool per_view = false; // apply to each raw view's cloud (before registration merges them)
+  bool optional_without_views = false;  // registration steps: skipped when the sample has no views
+};
+
+struct PipelineMeasure {
+  std::string method;  // method id; its level decides plant or predicted-leaf samples
+  Settings settings;
+};
+
+struct Pipeline {
+  std::string name;          // "lettuce-kinect"
+  // Plant: the units are plants (see above). Leaf: the units are the
+  // dataset's leaf rows, each a segmented leaf (eggplant-lw measured leaves
+  // segmented by hand): the stages clean it and leaf methods measure it.
+  Level level = Level::Plant;
+  Citation citation;         // paper and sections the sequence follows
+  std::string summary;       // one line
+  std::vector<PipelineStep> steps;
+  std::vector<PipelineMeasure> measures;
+  std::vector<std::string> choices;  // where the sequence is ours, one line each
+};
+
+[[nodiscard]] const std::vector<Pipeline>& builtin_pipelines();
+// Throws tb::Error (Usage) listing the known names.
+[[nodiscard]] const Pipeline& find_pipeline(const std::string& name);
+
+// Every stage and method exists and every setting is valid for it; throws
+// tb::Error (Usage) naming the pipeline, the step and the problem.
+void validate_pipeline(const Pipeline& pipeline, const StageRegistry& stages, const Registry& methods);
+
+struct PipelineOptions {
+  std::uint64_t seed = 1;
+  int jobs = 0;
+  // Overrides "ID:key=value" for a stage or a method of the pipeline, by id.
+  std::map<std::string, Settings> settings;
+  Shard shard;  // of the plants
+};
+
+// One stage applied to one plant.
+struct StageRecord {
+  std::string plant_id;
+  std::size_t step = 0;       // position in the pipeline
+  std::string stage;
+  bool ok = false;
+  std::string error;
+  double seconds = 0.0;
+  std::size_t points_in = 0, points_out = 0;  // cloud (or summed view clouds for per_view steps)
+  StageReport report;
+};
+
+struct PlantRecord {
+  std::string plant_id;
+  std::string group, species;
+  bool ok = false;            // every stage ran
+  std::string error;
+  std::size_t points = 0;     // after the last stage
+  std::optional<SegmentationScore> segmentation;  // when a seg.* stage ran and the reference had labels
+};
+
+struct PipelineResult {
+  std::string pipeline;
+  RunResult run;                       // rows in plant order, then plant methods, then matched leaves
+  std::vector<PlantRecord> plants;
+  std::vector<StageRecord> stages;     // plant order, then step order
+};
+
+[[nodiscard]] PipelineResult run_pipeline(const Pipeline& pipeline, const Dataset& dataset,
+                                          const PipelineOptions& options);
+
+// The extra files and report section of a pipeline run (see above).
+[[nodiscard]] std::string segmentation_csv(const PipelineResult& result);
+[[nodiscard]] std::string matches_csv(const PipelineResult& result);
+[[nodiscard]] std::string stages_csv(const PipelineResult& result);
+[[nodiscard]] std::string pipeline_report_md(const Pipeline& pipeline, const PipelineResult& result);
+
+}  // namespace tb

@@ -1,0 +1,268 @@
+// Named pipelines and organ matching (harness/pipeline.hpp,
+// harness/organ_match.hpp): the matching rule on constructed segmentations
+// with known answers (perfect, merged, split, spurious, petioles as stem),
+// pipeline validation, and a pipeline run over a synthetic dataset: plants
+// grouped by file, stages recorded, a failing stage stopping only its plant,
+// results independent of --jobs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "datasets/write.hpp"
+#include "harness/organ_match.hpp"
+#include "harness/pipeline.hpp"
+#include "harness/synth.hpp"
+#include "methods/stage.hpp"
+#include "support/errors.hpp"
+#include "support/temp_dir.hpp"
+#include "synthetic/scene.hpp"
+
+using namespace tb;
+namespace fs = std::filesystem;
+using tb::test::message_of;
+
+namespace {
+
+// A reference cloud: `n` points per label, on a line per label (geometry
+// does not matter to matching).
+PointCloud labelled(const std::vector<std::pair<int, int>>& label_counts) {
+  PointCloud c;
+  for (const auto& [label, n] : label_counts)
+    for (int i = 0; i < n; ++i) {
+      c.points.emplace_back(0.001 * i, 0.01 * label, 0.0);
+      c.labels.push_back(label);
+    }
+  return c;
+}
+
+// The reference points with these labels (the first `take` of each, all when -1).
+PointCloud pick(const PointCloud& ref, const std::vector<std::pair<int, int>>& label_take) {
+  std::vector<std::size_t> idx;
+  for (const auto& [label, take] : label_take) {
+    int got = 0;
+    for (std::size_t i = 0; i < ref.size(); ++i)
+      if (ref.labels[i] == label && (take < 0 || got < take)) {
+        idx.push_back(i);
+        ++got;
+      }
+  }
+  return ref.subset(idx);
+}
+
+const int L1 = organ::leaf(1), L2 = organ::leaf(2), L3 = organ::leaf(3);
+
+}  // namespace
+
+TEST(OrganMatch, PerfectSegmentationFindsEveryLeaf) {
+  const auto ref = labelled({{organ::stem, 100}, {L1, 200}, {L2, 150}});
+  Sample s;
+  s.id = "plant";
+  s.parts[leaf_part_name(1)] = pick(ref, {{L1, -1}});
+  s.parts[leaf_part_name(2)] = pick(ref, {{L2, -1}});
+  s.parts[kPartStem] = pick(ref, {{organ::stem, -1}});
+  const auto g = score_segmentation(ref, s);
+  EXPECT_EQ(g.leaves_true, 2u);
+  EXPECT_EQ(g.leaves_predicted, 2u);
+  EXPECT_EQ(g.leaves_found, 2u);
+  EXPECT_EQ(g.leaves_merged + g.leaves_split + g.leaves_spurious, 0u);
+  EXPECT_DOUBLE_EQ(g.leaf_precision, 1.0);
+  EXPECT_DOUBLE_EQ(g.leaf_recall, 1.0);
+  EXPECT_DOUBLE_EQ(g.stem_precision, 1.0);
+  EXPECT_DOUBLE_EQ(g.stem_recall, 1.0);
+  ASSERT_EQ(g.matches.size(), 2u);
+  EXPECT_EQ(g.matches[0].true_label, L1);
+  EXPECT_EQ(g.matches[0].overlap, 200u);
+  EXPECT_EQ(g.matches[1].true_label, L2);
+  EXPECT_TRUE(g.missed.empty());
+}
+
+TEST(OrganMatch, MergedLeavesMatchOnlyTheMajority) {
+  const auto ref = labelled({{L1, 200}, {L2, 150}});
+  Sample s;
+  s.parts[leaf_part_name(1)] = pick(ref, {{L1, -1}, {L2, -1}});  // 200 of 350: L1 holds the majority
+  const auto g = score_segmentation(ref, s);
+  EXPECT_EQ(g.leaves_found, 1u);
+  EXPECT_EQ(g.leaves_merged, 1u);
+  ASSERT_EQ(g.missed.size(), 1u);
+  EXPECT_EQ(g.missed[0], L2);
+  EXPECT_EQ(g.leaves_split, 0u);  // L2's points sit in one part, but as a minority
+  EXPECT_DOUBLE_EQ(g.leaf_precision, 1.0);
+  EXPECT_DOUBLE_EQ(g.leaf_recall, 1.0);
+}
+
+TEST(OrganMatch, ASplitLeafIsNotFound) {
+  const auto ref = labelled({{L1, 200}});
+  Sample s;
+  // 90 + 90 of 200: each part is all L1 but holds under half of it.
+  PointCloud all = pick(ref, {{L1, -1}});
+  std::vector<std::size_t> a, b;
+  for (std::size_t i = 0; i < 90; ++i) a.push_back(i);
+  for (std::size_t i = 90; i < 180; ++i) b.push_back(i);
+  s.parts[leaf_part_name(1)] = all.subset(a);
+  s.parts[leaf_part_name(2)] = all.subset(b);
+  const auto g = score_segmentation(ref, s);
+  EXPECT_EQ(g.leaves_found, 0u);
+  EXPECT_EQ(g.leaves_split, 1u);
+  EXPECT_EQ(g.leaves_spurious, 0u);
+  EXPECT_DOUBLE_EQ(g.leaf_recall, 0.9);
+  // A fragment of exactly half is not a majority either.
+  std::vector<std::size_t> half;
+  for (std::size_t i = 0; i < 100; ++i) half.push_back(i);
+  Sample h;
+  h.parts[leaf_part_name(1)] = all.subset(half);
+  EXPECT_EQ(score_segmentation(ref, h).leaves_found, 0u);
+  half.push_back(100);
+  h.parts[leaf_part_name(1)] = all.subset(half);
+  EXPECT_EQ(score_segmentation(ref, h).leaves_found, 1u);
+}
+
+TEST(OrganMatch, SpuriousPartsAndPetiolesAsStem) {
+  const auto ref = labelled({{organ::stem, 100}, {organ::petiole, 50}, {L1, 200}, {organ::background, 40}});
+  Sample s;
+  s.parts[leaf_part_name(1)] = pick(ref, {{L1, 150}});
+  s.parts[leaf_part_name(2)] = pick(ref, {{organ::background, -1}, {L1, 10}});  // mostly background
+  s.parts[kPartStem] = pick(ref, {{organ::stem, 80}, {organ::petiole, 50}, {L1, 20}});
+  const auto g = score_segmentation(ref, s);
+  EXPECT_EQ(g.leaves_found, 1u);
+  EXPECT_EQ(g.leaves_spurious, 1u);
+  EXPECT_DOUBLE_EQ(g.leaf_precision, 160.0 / 200.0);
+  EXPECT_DOUBLE_EQ(g.leaf_recall, 160.0 / 200.0);
+  EXPECT_DOUBLE_EQ(g.stem_precision, 130.0 / 150.0);
+  EXPECT_DOUBLE_EQ(g.stem_recall, 130.0 / 150.0);
+}
+
+TEST(OrganMatch, TrueLeavesFromTheDatasetAndUndefinedShares) {
+  const auto ref = labelled({{L1, 200}, {L2, 30}, {L3, 100}});
+  Sample s;
+  s.parts[leaf_part_name(1)] = pick(ref, {{L1, -1}});
+  s.parts[leaf_part_name(2)] = pick(ref, {{L2, -1}});  // L2 not listed: not a true leaf
+  const auto g = score_segmentation(ref, s, {L1, L3});
+  EXPECT_EQ(g.leaves_true, 2u);
+  EXPECT_EQ(g.leaves_found, 1u);
+  EXPECT_EQ(g.leaves_spurious, 1u);
+  ASSERT_EQ(g.missed.size(), 1u);
+  EXPECT_EQ(g.missed[0], L3);
+  EXPECT_TRUE(std::isnan(g.stem_precision));  // no stem part
+  EXPECT_TRUE(std::isnan(g.stem_recall));     // and no true stem
+  PointCloud unlabelled;
+  unlabelled.points.emplace_back(0, 0, 0);
+  EXPECT_NE(message_of([&] { (void)score_segmentation(unlabelled, s); }).find("no labels"), std::string::npos);
+}
+
+TEST(Pipelines, BuiltinPipelinesValidateAndAreCited) {
+  ASSERT_FALSE(builtin_pipelines().empty());
+  for (const auto& p : builtin_pipelines()) {
+    EXPECT_NO_THROW(validate_pipeline(p, builtin_stages(), builtin_registry())) << p.name;
+    EXPECT_FALSE(p.citation.paper.empty()) << p.name;
+    EXPECT_FALSE(p.summary.empty()) << p.name;
+  }
+  EXPECT_NE(message_of([] { (void)find_pipeline("nope"); }).find("lettuce-kinect"), std::string::npos);
+}
+
+TEST(Pipelines, ValidationNamesTheStepAndTheProblem) {
+  Pipeline p;
+  p.name = "test";
+  p.steps = {{"filter.hsi_plant", {}, false, false}, {"seg.nothing", {}, false, false}};
+  EXPECT_NE(message_of([&] { validate_pipeline(p, builtin_stages(), builtin_registry()); })
+                .find("step 2: unknown stage 'seg.nothing'"),
+            std::string::npos);
+  p.steps = {{"seg.pot_cone", {{"shrink", "2"}}, false, false}};
+  EXPECT_NE(message_of([&] { validate_pipeline(p, builtin_stages(), builtin_registry()); }).find("step 1"),
+            std::string::npos);
+  p.steps = {{"seg.pot_cone", {}, false, false}};
+  p.level = Level::Leaf;
+  p.measures = {{"height.relative", {}}};
+  EXPECT_NE(message_of([&] { validate_pipeline(p, builtin_stages(), builtin_registry()); }).find("leaf pipeline"),
+            std::string::npos);
+}
+
+namespace {
+
+// Two synthetic lettuce scenes (18 Kinect views merged, colours, labels) and
+// a third plant row whose file has no colours, so that filter.hsi_plant
+// must refuse it.
+const fs::path& lettuce_dataset() {
+  static const fs::path dir = [] {
+    const auto d = tb::test::process_scratch().folder("pipeline_lettuce");
+    SynthOptions o;
+    o.preset = "lettuce-kinect";
+    o.count = 2;
+    o.seed = 3;
+    o.out = d;
+    (void)synthesize(o);
+    PointCloud grey;
+    for (int i = 0; i < 100; ++i) grey.points.emplace_back(0.001 * i, 0.0, 0.2);
+    write_ply(d / "samples" / "grey.ply", grey);
+    std::string header;
+    std::getline(std::ifstream(d / "manifest.csv") >> std::ws, header);
+    const auto fields = std::count(header.begin(), header.end(), ',') + 1;
+    std::ofstream(d / "manifest.csv", std::ios::app) << "grey,samples/grey.ply,plant,m" << std::string(fields - 4, ',')
+                                                     << "\n";
+    return d;
+  }();
+  return dir;
+}
+
+Pipeline heights_pipeline() {
+  Pipeline p;
+  p.name = "test-lettuce-heights";
+  p.citation = {"lettuce-kinect", "2.3, 2.5, 2.6.1"};
+  p.summary = "test";
+  p.steps = {{"filter.hsi_plant", {}, false, false}, {"seg.pot_cone", {}, false, false}};
+  p.measures = {{"height.relative", {}}, {"height.absolute_soil", {}}};
+  return p;
+}
+
+}  // namespace
+
+TEST(Pipelines, RunsStagesPerPlantAndIsolatesAFailingStage) {
+  const Dataset ds = read_dataset(lettuce_dataset());
+  PipelineOptions o;
+  o.jobs = 2;
+  const auto r = run_pipeline(heights_pipeline(), ds, o);
+  ASSERT_EQ(r.plants.size(), 3u);  // two synthetic plants (their leaf rows join them) and the grey file
+  EXPECT_TRUE(r.plants[0].ok) << r.plants[0].error;
+  EXPECT_TRUE(r.plants[1].ok) << r.plants[1].error;
+  EXPECT_FALSE(r.plants[2].ok);
+  EXPECT_NE(r.plants[2].error.find("stage 1 (filter.hsi_plant)"), std::string::npos) << r.plants[2].error;
+  EXPECT_FALSE(r.plants[0].segmentation.has_value());  // seg.pot_cone separates no leaves: nothing to match
+  // 2 plants x 2 steps ok, the grey plant stops at step 1.
+  ASSERT_EQ(r.stages.size(), 5u);
+  EXPECT_TRUE(r.stages[0].ok && r.stages[1].ok);
+  EXPECT_GT(r.stages[0].points_in, r.stages[0].points_out);  // the plant of the scene
+  EXPECT_FALSE(r.stages[1].report.values.empty());
+  // Rows: 3 plants x 2 methods x 1 trait, truth from the plant rows.
+  ASSERT_EQ(r.run.rows.size(), 6u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_TRUE(r.run.rows[i].ok) << r.run.rows[i].error;
+    ASSERT_TRUE(r.run.rows[i].truth.has_value());
+    EXPECT_NEAR(*r.run.rows[i].estimate, *r.run.rows[i].truth, 0.01) << r.run.rows[i].sample_id;
+  }
+  EXPECT_FALSE(r.run.rows[4].ok);
+  EXPECT_NE(r.run.rows[4].error.find("pipeline test-lettuce-heights stopped"), std::string::npos);
+  // The same numbers with one job.
+  o.jobs = 1;
+  const auto r1 = run_pipeline(heights_pipeline(), ds, o);
+  ASSERT_EQ(r1.run.rows.size(), r.run.rows.size());
+  for (std::size_t i = 0; i < r.run.rows.size(); ++i) EXPECT_EQ(r1.run.rows[i].estimate, r.run.rows[i].estimate);
+  // The files describe the same run.
+  const auto seg = segmentation_csv(r);
+  EXPECT_NE(seg.find("grey,,error,"), std::string::npos) << seg;
+  EXPECT_NE(stages_csv(r).find(",seg.pot_cone,ok,"), std::string::npos);
+  EXPECT_NE(pipeline_report_md(heights_pipeline(), r).find("1 stopped by a stage error"), std::string::npos);
+}
+
+TEST(Pipelines, OverridesMustNameAStageOrMethodOfThePipeline) {
+  const Dataset ds = read_dataset(lettuce_dataset());
+  PipelineOptions o;
+  o.settings["area.gpt_mesh"]["mu"] = "3";
+  EXPECT_NE(message_of([&] { (void)run_pipeline(heights_pipeline(), ds, o); }).find("neither a stage nor a method"),
+            std::string::npos);
+  o.settings.clear();
+  o.settings["seg.pot_cone"]["shrink"] = "7";
+  EXPECT_THROW((void)run_pipeline(heights_pipeline(), ds, o), Error);
+}
