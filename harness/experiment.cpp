@@ -1,4 +1,5 @@
 #include "harness/experiment.hpp"
+#include "harness/pipeline.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -66,12 +67,26 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
   ro.jobs = ctx.jobs;
   for (const auto& [id, kv] : e.settings) ro.settings[id] = Settings(kv.begin(), kv.end());
   Configured c;
-  c.run = run_methods(ds, builtin_registry().match(e.methods), ro);
   ReportContext rc;
   rc.title = title;
   rc.command_line = ctx.command_line;
   rc.bootstrap.resamples = e.bootstrap;
   rc.bootstrap.seed = e.seed;
+  if (!e.pipeline.empty()) {
+    PipelineOptions po;
+    po.seed = e.seed;
+    po.jobs = ctx.jobs;
+    po.settings = ro.settings;
+    const Pipeline& p = find_pipeline(e.pipeline);
+    const PipelineResult pr = run_pipeline(p, ds, po);
+    rc.extra_report = pipeline_report_md(p, pr);
+    rc.extra_files = {{"segmentation.csv", segmentation_csv(pr)},
+                      {"matches.csv", matches_csv(pr)},
+                      {"stages.csv", stages_csv(pr)}};
+    c.run = pr.run;
+  } else {
+    c.run = run_methods(ds, builtin_registry().match(e.methods), ro);
+  }
   c.summary = write_run_outputs(dir / "run", c.run, rc);
   return c;
 }
@@ -268,7 +283,8 @@ ExperimentSpec read_experiment(const fs::path& path) {
   if (!root.IsMap()) bad(path, "(top)", "expected a mapping of keys");
   static const std::set<std::string> known{"name",      "description", "preset",    "count", "seed",
                                            "sensor",    "methods",     "bootstrap", "published",
-                                           "fits",      "sweeps",      "plant_cloud", "settings"};
+                                           "fits",      "sweeps",      "plant_cloud", "settings",
+                                           "pipeline",  "write_views"};
   for (const auto& kv : root)
     if (!known.count(kv.first.as<std::string>())) bad(path, kv.first.as<std::string>(), "unknown key");
   ExperimentSpec e;
@@ -287,6 +303,16 @@ ExperimentSpec read_experiment(const fs::path& path) {
     bad(path, "plant_cloud", "'" + e.plant_cloud + "' (known: scene, organs)");
   e.methods = get<std::string>(root, "methods", path, "*");
   (void)builtin_registry().match(e.methods);
+  e.pipeline = get<std::string>(root, "pipeline", path, "");
+  if (!e.pipeline.empty()) {
+    if (root["methods"]) bad(path, "pipeline", "given with methods: a pipeline names its own methods");
+    try {
+      (void)find_pipeline(e.pipeline);
+    } catch (const Error& err) {
+      bad(path, "pipeline", err.what());
+    }
+  }
+  e.write_views = get<bool>(root, "write_views", path, false);
   e.bootstrap = get<int>(root, "bootstrap", path, 2000);
   e.settings = get<std::map<std::string, std::map<std::string, std::string>>>(root, "settings", path, {});
   for (const auto& [id, kv] : e.settings) {
@@ -375,6 +401,8 @@ ExperimentSpec read_experiment(const fs::path& path) {
       if (!find_metric(s.metric)) bad(path, key + ".metric", "unknown metric '" + s.metric + "'");
       if (s.parameter == "option") {
         if (s.method.empty() || s.option.empty()) bad(path, key, "an option sweep needs method and option");
+        if (!e.pipeline.empty())
+          bad(path, key, "option sweeps run methods on the main data; a pipeline experiment sweeps noise or density");
         if (s.sensor || n["noise_mm"] || n["density_per_mm2"] || n["keep_fraction"] || n["count"])
           bad(path, key, "an option sweep runs on the main data: no sensor, noise_mm, density_per_mm2, keep_fraction or count");
         const auto methods = builtin_registry().match(s.method);
@@ -405,11 +433,13 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
   base.seed = e.seed;
   base.sensor = e.sensor;
   base.plant_cloud = parse_plant_cloud(e.plant_cloud);
+  base.write_views = e.write_views;
   const auto main = synth_and_run(e, out, base, ctx, fmt::format("{}: {}", e.name, e.preset));
 
   std::string md = fmt::format("# Experiment {}\n\n{}\n\n", e.name, e.description);
   md += fmt::format("- data: preset `{}` ({}), {} samples, sensor {}, seed {}\n", e.preset, preset.description,
                     main.run.samples, sensor_name(e.sensor.value_or(preset.sensor)), e.seed);
+  if (!e.pipeline.empty()) md += fmt::format("- pipeline: `{}` (its stages and their costs: [run/report.md](run/report.md))\n", e.pipeline);
   md += fmt::format("- methods: {}\n- commit: {}\n", fmt::join(main.run.methods, ", "), source_commit());
   for (const auto& [id, kv] : e.settings)
     for (const auto& [k, v] : kv) md += fmt::format("- setting: `{}` {} = {}\n", id, k, v);

@@ -18,6 +18,9 @@
 //   sensor: kinect_v2            # default: the preset's
 //   plant_cloud: organs          # scene (default) | organs: see SynthOptions
 //   methods: "lw.*"              # globs, as for run
+//   pipeline: corn-tof           # instead of methods: a named pipeline on the raw scans
+//                                # (run --pipeline); settings then address its stages too
+//   write_views: true            # synthesise the raw views too (registration pipelines)
 //   settings:                    # option overrides per method id, as run --set ID:key=value
 //     area.facet_delaunay: {facet_radius: 0.060}
 //   bootstrap: 2000
@@ -97,6 +100,8 @@ struct ExperimentSpec {
   std::uint64_t seed = 1;
   std::optional<SensorKind> sensor;
   std::string methods = "*";
+  std::string pipeline;  // empty: methods
+  bool write_views = false;
   std::map<std::string, std::map<std::string, std::string>> settings;  // method id -> key -> value
   int bootstrap = 2000;
   std::string plant_cloud = "scene";

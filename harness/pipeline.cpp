@@ -177,6 +177,26 @@ PlantOutput run_plant(const Pipeline& p, const PlantUnit& unit, const PipelineOp
             sample->views[v].cloud = std::move(view.cloud);
           }
           rec.report.notes.push_back(fmt::format("{}: applied to each of {} views", stage.id, sample->views.size()));
+        } else if (step.per_leaf) {
+          std::size_t leaves = 0;
+          for (auto& [name, part] : sample->parts) {
+            if (!is_leaf_part(name)) continue;
+            Sample leaf;
+            leaf.id = fmt::format("{} {}", pid, name);
+            leaf.level = Level::Leaf;
+            leaf.frame = sample->frame;
+            leaf.cloud = part;
+            leaf.source_path = sample->source_path;
+            rec.points_in += leaf.cloud.size();
+            StageCall lc = call;
+            lc.seed = derive_seed(call.seed, name);
+            StageReport r = apply_stage(stage, leaf, lc);
+            for (const auto& [k, x] : r.values) rec.report.values[k] += x;
+            rec.points_out += leaf.cloud.size();
+            part = std::move(leaf.cloud);
+            ++leaves;
+          }
+          rec.report.notes.push_back(fmt::format("{}: applied to each of {} leaves", stage.id, leaves));
         } else {
           rec.points_in = sample->cloud.size();
           rec.report = apply_stage(stage, *sample, call);
@@ -399,13 +419,13 @@ std::string stages_csv(const PipelineResult& r) {
 }
 
 std::string pipeline_report_md(const Pipeline& p, const PipelineResult& r) {
-  std::string s = fmt::format("\n## Pipeline {}\n\n{} ({}).\n\n| step | stage | settings | per view |\n| --- | --- | --- | --- |\n",
+  std::string s = fmt::format("\n## Pipeline {}\n\n{} ({}).\n\n| step | stage | settings | applied to |\n| --- | --- | --- | --- |\n",
                               p.name, p.summary, p.citation.text());
   for (std::size_t i = 0; i < p.steps.size(); ++i) {
     std::string set;
     for (const auto& [k, v] : p.steps[i].settings) set += fmt::format("{}{}={}", set.empty() ? "" : ", ", k, v);
     s += fmt::format("| {} | {} | {} | {} |\n", i + 1, p.steps[i].stage, set.empty() ? "defaults" : set,
-                     p.steps[i].per_view ? "yes" : "");
+                     p.steps[i].per_view ? "each raw view" : p.steps[i].per_leaf ? "each predicted leaf" : "the plant");
   }
   s += "\nMethods:";
   for (const auto& m : p.measures) s += " " + m.method;

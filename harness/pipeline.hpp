@@ -12,7 +12,8 @@
 //              true leaves, and their truth scores the matched leaves.
 //   stages     applied in order to the plant sample; a step marked per_view
 //              is applied to each raw view's cloud instead (corn-tof 2.1.2
-//              filters each view before merging). A stage that throws stops
+//              filters each view before merging), one marked per_leaf to
+//              each predicted leaf part (corn-tof 2.3.4 smooths each leaf). A stage that throws stops
 //              that plant: its rows fail with the stage's message; the other
 //              plants go on.
 //   methods    plant-level methods measure the final plant sample (its
@@ -54,6 +55,7 @@ struct PipelineStep {
   Settings settings;     // the paper's values where they differ from the stage's defaults
   bool per_view = false; // apply to each raw view's cloud (before registration merges them)
   bool optional_without_views = false;  // registration steps: skipped when the sample has no views
+  bool per_leaf = false; // apply to each predicted leaf part (corn-tof 2.3.4 smooths each leaf)
 };
 
 struct PipelineMeasure {
