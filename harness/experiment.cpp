@@ -119,6 +119,16 @@ std::string expand(const std::string& pattern, const CsvTable& t, const std::vec
   return out;
 }
 
+// SI per published unit ("cm" -> 0.01, "cm2" -> 1e-4); throws naming the file.
+double si_per_unit(const std::string& unit, const std::string& file) {
+  static const std::map<std::string, double> units{{"m", 1.0},     {"cm", 1e-2},  {"mm", 1e-3},  {"m2", 1.0},
+                                                   {"cm2", 1e-4},  {"mm2", 1e-6}, {"m3", 1.0},   {"cm3", 1e-6},
+                                                   {"mm3", 1e-9},  {"deg", 1.0},  {"pct", 1.0}};
+  if (auto it = units.find(unit); it != units.end()) return it->second;
+  fail_input(fmt::format("published table {}: unknown unit '{}' (known: m, cm, mm, m2, cm2, mm2, m3, cm3, mm3, deg)",
+                         file, unit));
+}
+
 // Leaf area accuracy of one row, %, mvs-ornamentals eq. 7 (per leaf).
 double row_value(const ResultRow& r, const std::string& metric) {
   const double t = *r.truth, e = *r.estimate;
@@ -130,9 +140,10 @@ double row_value(const ResultRow& r, const std::string& metric) {
 std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
                               const ExperimentContext& ctx) {
   const CsvTable table = read_csv(ctx.paper_tables / p.file);
-  if (table.column("method") < 0 || table.column(p.column) < 0 || (p.trait.empty() && table.column("trait") < 0))
-    fail_input(fmt::format("experiment {}: {} needs columns method, {}{}", e.name, p.file, p.column,
-                           p.trait.empty() ? ", trait (or published.trait)" : ""));
+  if ((table.column("method") < 0 && p.methods.empty()) || table.column(p.column) < 0 ||
+      (p.trait.empty() && table.column("trait") < 0))
+    fail_input(fmt::format("experiment {}: {} needs columns method (or published.methods), {}{}", e.name, p.file,
+                           p.column, p.trait.empty() ? ", trait (or published.trait)" : ""));
   const std::string species(find_preset(e.preset).species);
   std::vector<SummaryRow> by_group;
   if (!p.group.empty()) {
@@ -150,8 +161,16 @@ std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, c
   std::set<std::string> shown_groups;
   for (const auto& row : table.rows) {
     if (const std::string sp = cell(table, row, "species"); !sp.empty() && sp != species) continue;
-    const std::string id = p.method_prefix + cell(table, row, "method");
-    const std::string trait = p.trait.empty() ? cell(table, row, "trait") : p.trait;
+    std::string trait = p.trait.empty() ? cell(table, row, "trait") : p.trait;
+    if (auto t = p.traits.find(trait); t != p.traits.end()) trait = t->second;
+    std::string id;
+    if (table.column("method") >= 0) {
+      id = p.method_prefix + cell(table, row, "method");
+    } else if (auto m = p.methods.find(trait); m != p.methods.end()) {
+      id = m->second;
+    } else {
+      continue;  // a trait of the paper's that this experiment does not measure
+    }
     const std::string group = p.group.empty() ? std::string() : expand(p.group, table, row, p.file);
     const auto& rows = p.group.empty() ? main.summary : by_group;
     const SummaryRow* s = nullptr;
@@ -166,8 +185,19 @@ std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, c
     shown_groups.insert(group);
     const auto u = display_unit(s->trait);
     const auto& ours = s->agreement.at(p.metric);
-    md += fmt::format("| `{}` | {} |{} {} | {:.4g} [{:.4g}, {:.4g}] | {:.4f} | {} | {} {} | {} {} | {} |\n", id, trait,
-                      gcol, published, ours.value, ours.ci95.low, ours.ci95.high,
+    // Dimensional metrics in the published column's unit.
+    double scale = 1.0;
+    std::string unit_note;
+    if (p.metric == "mae" || p.metric == "rmse" || p.metric == "bias" || p.metric == "loa_low" ||
+        p.metric == "loa_high") {
+      const std::string unit = p.unit_column.empty() ? p.unit : cell(table, row, p.unit_column);
+      scale = si_per_unit(unit, p.file);
+      unit_note = " " + unit;
+      scale = 1.0 / scale;
+    }
+    md += fmt::format("| `{}` | {} |{} {}{} | {:.4g} [{:.4g}, {:.4g}]{} | {:.4f} | {} | {} {} | {} {} | {} |\n", id,
+                      trait, gcol, published, unit_note, ours.value * scale, ours.ci95.low * scale,
+                      ours.ci95.high * scale, unit_note,
                       s->agreement.at("r2_identity").value, fmt_num(s->agreement.at("mape").value),
                       fmt_num(s->agreement.at("rmse").value * u.per_si), u.name,
                       fmt_num(s->agreement.at("bias").value * u.per_si), u.name, s->agreement.n);
@@ -330,7 +360,7 @@ ExperimentSpec read_experiment(const fs::path& path) {
       if (!p.IsMap()) bad(path, "published", "expected a mapping (or a list of them)");
       for (const auto& kv : p)
         if (static const std::set<std::string> keys{"file", "metric", "column", "trait", "group", "per_item",
-                                                     "method_prefix"};
+                                                     "method_prefix", "traits", "methods", "unit", "unit_column"};
             !keys.count(kv.first.as<std::string>()))
           bad(path, "published." + kv.first.as<std::string>(), "unknown key");
       PublishedSpec ps;
@@ -341,6 +371,20 @@ ExperimentSpec read_experiment(const fs::path& path) {
       ps.trait = get<std::string>(p, "trait", path, "");
       ps.group = get<std::string>(p, "group", path, "");
       ps.per_item = get<bool>(p, "per_item", path, false);
+      for (const char* k : {"traits", "methods"})
+        if (const auto m = p[k]) {
+          if (!m.IsMap()) bad(path, std::string("published.") + k, "expected a mapping");
+          for (const auto& kv : m) (k[0] == 't' ? ps.traits : ps.methods)[kv.first.as<std::string>()] = kv.second.as<std::string>();
+        }
+      for (const auto& [from, to] : ps.traits)
+        if (!find_trait(to)) bad(path, "published.traits." + from, "unknown trait '" + to + "'");
+      for (const auto& [trait, method] : ps.methods) {
+        if (!find_trait(trait)) bad(path, "published.methods", "unknown trait '" + trait + "'");
+        if (!builtin_registry().find(method)) bad(path, "published.methods." + trait, "unknown method '" + method + "'");
+      }
+      ps.unit = get<std::string>(p, "unit", path, "");
+      ps.unit_column = get<std::string>(p, "unit_column", path, "");
+      if (!ps.unit.empty()) (void)si_per_unit(ps.unit, path.string());
       if (ps.file.empty()) bad(path, "published.file", "required");
       if (!find_metric(ps.metric)) bad(path, "published.metric", "unknown metric '" + ps.metric + "'");
       if (!ps.trait.empty() && !find_trait(ps.trait)) bad(path, "published.trait", "unknown trait '" + ps.trait + "'");
