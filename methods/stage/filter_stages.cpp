@@ -1,8 +1,22 @@
-// Registration of the box, colour, outlier, voxel filters, MLS smoothing, MIE stand-in stages.
+// Registration of the cleanup and smoothing stages: filter.box,
+// filter.colour, filter.statistical_outlier, filter.radius_outlier,
+// filter.voxel (methods/stage/filters.hpp), smooth.mls (mls.hpp) and the
+// filter.mie stand-in (mie.hpp).
 #include "methods/stage.hpp"
+#include "methods/stage/filters.hpp"
+#include "methods/stage/mie.hpp"
+#include "methods/stage/mls.hpp"
 
 namespace tb {
 
-void register_filter_stages(StageRegistry& /*registry*/) {}
+void register_filter_stages(StageRegistry& registry) {
+  register_filter_box(registry);
+  register_filter_colour(registry);
+  register_filter_statistical_outlier(registry);
+  register_filter_radius_outlier(registry);
+  register_filter_voxel(registry);
+  register_smooth_mls(registry);
+  register_filter_mie(registry);
+}
 
 }  // namespace tb

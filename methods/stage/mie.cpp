@@ -1,0 +1,192 @@
+#include "methods/stage/mie.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fmt/format.h>
+#include <span>
+
+#include "core/error.hpp"
+#include "core/sample.hpp"
+#include "methods/stage.hpp"
+#include "methods/stage/filters.hpp"
+
+namespace tb {
+namespace {
+
+constexpr const char* kId = "filter.mie";
+
+void check(const MieOptions& o) {
+  if (o.iterations < 1 || o.iterations > 100)
+    fail(fmt::format("{}: iterations must lie in [1, 100], got {}", kId, o.iterations));
+  if (!(o.radius > 0.0 && o.radius <= 1.0)) fail(fmt::format("{}: radius must lie in (0, 1] m, got {}", kId, o.radius));
+  if (!(o.min_separation >= 0.0 && o.min_separation <= 1.0))
+    fail(fmt::format("{}: min_separation must lie in [0, 1] m, got {}", kId, o.min_separation));
+  if (!(o.max_separation > o.min_separation && o.max_separation <= 1.0))
+    fail(fmt::format("{}: max_separation must lie in (min_separation = {}, 1] m, got {}", kId, o.min_separation,
+                     o.max_separation));
+  if (!(o.bimodality >= 0.0 && o.bimodality <= 100.0))
+    fail(fmt::format("{}: bimodality must lie in [0, 100], got {}", kId, o.bimodality));
+  if (!(o.min_layer_fraction > 0.0 && o.min_layer_fraction <= 0.5))
+    fail(fmt::format("{}: min_layer_fraction must lie in (0, 0.5], got {}", kId, o.min_layer_fraction));
+  if (o.min_neighbours < 4 || o.min_neighbours > 1000000)
+    fail(fmt::format("{}: min_neighbours must lie in [4, 1e6], got {}", kId, o.min_neighbours));
+}
+
+const OptionBinder<MieOptions>& binder() {
+  static const OptionBinder<MieOptions> b = [] {
+    OptionBinder<MieOptions> o;
+    o.option("iterations", &MieOptions::iterations, 1, 100, "count", "IterationTimes: most iterations",
+             "lettuce-kinect 2.4.1");
+    o.option("radius", &MieOptions::radius, 1e-9, 1.0, "m", "neighbourhood radius",
+             "ours: lettuce-kinect's MlsRadius; sees both layers up to max_separation");
+    o.option("min_separation", &MieOptions::min_separation, 0.0, 1.0, "m", "layers closer than this are one",
+             "ours: twice a Kinect v2 depth noise sd");
+    o.option("max_separation", &MieOptions::max_separation, 0.0, 1.0, "m",
+             "layers farther apart are two leaves, left alone", "ours");
+    o.option("bimodality", &MieOptions::bimodality, 0.0, 100.0, "",
+             "Ashman's D two layers need (one Gaussian layer 2.65, slab 3.46, stem 4.13)", "ours");
+    o.option("min_layer_fraction", &MieOptions::min_layer_fraction, 1e-6, 0.5, "",
+             "fewest of the neighbours in each layer", "ours");
+    o.option("min_neighbours", &MieOptions::min_neighbours, 4, 1e6, "count", "fewer neighbours: not tested",
+             "ours");
+    return o;
+  }();
+  return b;
+}
+
+// The displacement of point p along its local normal, or zero.
+Vec3 collapse_step(const Vec3& p, std::span<const Vec3> pts, const std::vector<std::pair<std::uint32_t, double>>& nb,
+                   const MieOptions& o, std::vector<double>& t) {
+  const std::size_t count = nb.size();
+  if (count < static_cast<std::size_t>(o.min_neighbours)) return Vec3::Zero();
+  Vec3 s1 = Vec3::Zero();
+  Eigen::Matrix3d s2 = Eigen::Matrix3d::Zero();
+  for (const auto& [pos, d2] : nb) {
+    const Vec3 d = pts[pos] - p;
+    s1 += d;
+    s2.noalias() += d * d.transpose();
+  }
+  const double inv = 1.0 / static_cast<double>(count);
+  const Vec3 mean_d = s1 * inv;
+  const Eigen::Matrix3d cov = s2 * inv - mean_d * mean_d.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  if (eig.info() != Eigen::Success) return Vec3::Zero();
+  const Vec3 n = eig.eigenvectors().col(0).normalized();
+  if (!n.allFinite()) return Vec3::Zero();
+  t.resize(count);
+  double lo = 0.0, hi = 0.0;
+  for (std::size_t j = 0; j < count; ++j) {
+    t[j] = (pts[nb[j].first] - p - mean_d).dot(n);
+    lo = j == 0 ? t[j] : std::min(lo, t[j]), hi = j == 0 ? t[j] : std::max(hi, t[j]);
+  }
+  const double own = (-mean_d).dot(n);  // p's offset
+  if (!(hi - lo >= o.min_separation) || hi <= lo) return Vec3::Zero();
+  // The two-means split over a histogram of the offsets (kBins bins between
+  // the extremes): the sums per bin are exact, only the split positions are
+  // bin edges, 1/256 of the spread apart (well under min_separation's 1 mm
+  // for any spread inside a 10 mm ball). O(k + kBins) instead of a sort.
+  constexpr int kBins = 256;
+  std::array<double, kBins> bin_n{}, bin_s{}, bin_s2{};
+  const double scale = kBins / (hi - lo);
+  for (double x : t) {
+    const int b = std::min(kBins - 1, static_cast<int>((x - lo) * scale));
+    bin_n[b] += 1.0, bin_s[b] += x, bin_s2[b] += x * x;
+  }
+  const double total_n = static_cast<double>(count);
+  const double min_layer = std::max(2.0, std::ceil(o.min_layer_fraction * total_n));
+  double total = 0.0, total2 = 0.0;
+  for (int b = 0; b < kBins; ++b) total += bin_s[b], total2 += bin_s2[b];
+  double nl = 0.0, sl = 0.0, sl2 = 0.0, best = -1.0, best_nl = 0.0, best_sl = 0.0, best_sl2 = 0.0;
+  int best_edge = -1;  // the split lies after bin best_edge
+  for (int b = 0; b + 1 < kBins; ++b) {
+    nl += bin_n[b], sl += bin_s[b], sl2 += bin_s2[b];
+    const double nu = total_n - nl;
+    if (nl < min_layer || nu < min_layer) continue;
+    const double gap = (total - sl) / nu - sl / nl;
+    const double between = nl * nu * gap * gap;
+    if (between > best) best = between, best_edge = b, best_nl = nl, best_sl = sl, best_sl2 = sl2;
+  }
+  if (best_edge < 0) return Vec3::Zero();
+  const double best_nu = total_n - best_nl;
+  const double mu1 = best_sl / best_nl, mu2 = (total - best_sl) / best_nu;
+  const double var1 = std::max(0.0, best_sl2 / best_nl - mu1 * mu1);
+  const double var2 = std::max(0.0, (total2 - best_sl2) / best_nu - mu2 * mu2);
+  const double separation = mu2 - mu1;
+  if (!(separation >= o.min_separation && separation <= o.max_separation)) return Vec3::Zero();
+  const double spread = std::sqrt(var1 + var2);
+  if (spread > 0.0 && std::sqrt(2.0) * separation / spread < o.bimodality) return Vec3::Zero();
+  const int own_bin = std::clamp(static_cast<int>((own - lo) * scale), 0, kBins - 1);
+  const double mid = 0.5 * (mu1 + mu2);
+  const double shift = own_bin <= best_edge ? mid - mu1 : mid - mu2;
+  return shift * n;
+}
+
+}  // namespace
+
+MieResult mie_collapse(std::span<const Vec3> points, const MieOptions& o) {
+  check(o);
+  check_points(points, kId);
+  const std::size_t n = points.size();
+  MieResult r;
+  r.points.assign(points.begin(), points.end());
+  std::vector<char> ever(n, 0);
+  const double r2 = o.radius * o.radius;
+  for (int it = 0; it < o.iterations; ++it) {
+    const stage_internal::SpatialIndex index(r.points);
+    std::vector<Vec3> step(n, Vec3::Zero());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
+      std::vector<std::pair<std::uint32_t, double>> nb;
+      std::vector<double> t;
+      for (std::size_t p = range.begin(); p != range.end(); ++p) {
+        const Vec3& q = index.sorted()[p];
+        index.within(q, r2, nb);
+        step[index.order()[p]] = collapse_step(q, index.sorted(), nb, o, t);
+      }
+    });
+    std::size_t moved = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (step[i] != Vec3::Zero()) {
+        r.points[i] += step[i];
+        ever[i] = 1;
+        ++moved;
+      }
+    if (moved == 0) break;
+    r.moved_per_iteration.push_back(moved);
+    r.iterations_run = it + 1;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    r.moved_points += ever[i];
+    r.max_shift = std::max(r.max_shift, (r.points[i] - points[i]).norm());
+  }
+  return r;
+}
+
+void register_filter_mie(StageRegistry& registry) {
+  Stage s;
+  s.id = kId;
+  s.citation = {"lettuce-kinect", "2.4.1 (multi-view interference elimination, IterationTimes 6; algorithm ours)"};
+  s.summary = "STAND-IN for lettuce-kinect's MIE (algorithm ours): iterative collapse of double layers onto their "
+              "mid-surface";
+  s.options = binder().specs();
+  s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
+    const MieOptions o = binder().apply(kId, call.settings);
+    check_cloud(sample.cloud, kId);
+    MieResult r = mie_collapse(sample.cloud.points, o);
+    sample.cloud.points = std::move(r.points);
+    report.values["moved_points"] = static_cast<double>(r.moved_points);
+    report.values["iterations_run"] = static_cast<double>(r.iterations_run);
+    report.values["max_shift"] = r.max_shift;
+    report.notes.push_back(fmt::format("{} (stand-in, ours): {} of {} points moved in {} iterations (at most {}), "
+                                       "max shift {:.3g} m",
+                                       kId, r.moved_points, sample.cloud.size(), r.iterations_run, o.iterations,
+                                       r.max_shift));
+  };
+  registry.add(std::move(s));
+}
+
+}  // namespace tb
