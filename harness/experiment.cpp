@@ -161,13 +161,16 @@ std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, c
   std::set<std::string> shown_groups;
   for (const auto& row : table.rows) {
     if (const std::string sp = cell(table, row, "species"); !sp.empty() && sp != species) continue;
-    std::string trait = p.trait.empty() ? cell(table, row, "trait") : p.trait;
+    const std::string csv_trait = p.trait.empty() ? cell(table, row, "trait") : p.trait;
+    std::string trait = csv_trait;
     if (auto t = p.traits.find(trait); t != p.traits.end()) trait = t->second;
     std::string id;
     if (table.column("method") >= 0) {
       id = p.method_prefix + cell(table, row, "method");
-    } else if (auto m = p.methods.find(trait); m != p.methods.end()) {
+    } else if (auto m = p.methods.find(csv_trait); m != p.methods.end()) {
       id = m->second;
+    } else if (auto m2 = p.methods.find(trait); m2 != p.methods.end()) {
+      id = m2->second;
     } else {
       continue;  // a trait of the paper's that this experiment does not measure
     }
@@ -378,10 +381,8 @@ ExperimentSpec read_experiment(const fs::path& path) {
         }
       for (const auto& [from, to] : ps.traits)
         if (!find_trait(to)) bad(path, "published.traits." + from, "unknown trait '" + to + "'");
-      for (const auto& [trait, method] : ps.methods) {
-        if (!find_trait(trait)) bad(path, "published.methods", "unknown trait '" + trait + "'");
+      for (const auto& [trait, method] : ps.methods)
         if (!builtin_registry().find(method)) bad(path, "published.methods." + trait, "unknown method '" + method + "'");
-      }
       ps.unit = get<std::string>(p, "unit", path, "");
       ps.unit_column = get<std::string>(p, "unit_column", path, "");
       if (!ps.unit.empty()) (void)si_per_unit(ps.unit, path.string());

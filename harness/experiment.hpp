@@ -33,7 +33,7 @@
 //     per_item: true             # with group: also each sample's value, as Table I lists leaves
 //     method_prefix: "lw."       # the CSV's method names with this prefix are our ids
 //     traits: {plant_height: height_extent}     # the CSV's trait names -> ours
-//     methods: {height_extent: height.extent}   # our trait -> method, when the CSV has no method column
+//     methods: {plant_height: height.extent}    # the CSV's (or our) trait -> method, when the CSV has no method column
 //     unit: cm                   # unit of the published column for dimensional metrics (mae,
 //     unit_column: mae_unit      #   rmse, bias): m, cm, mm, cm2, mm2, m2, cm3, deg; or read per row
 //   fits:                        # lettuce-kinect Table 3: reference = f(measured)
@@ -91,7 +91,7 @@ struct PublishedSpec {
   std::string group;          // pattern naming our group from CSV columns, "{col}"
   bool per_item = false;      // with group: list each sample's value per group
   std::map<std::string, std::string> traits;   // CSV trait name -> our trait id
-  std::map<std::string, std::string> methods;  // our trait id -> method id (CSV without a method column)
+  std::map<std::string, std::string> methods;  // CSV trait name (or our trait id) -> method id (CSV without a method column)
   std::string unit, unit_column;               // the published column's unit (dimensional metrics)
 };
 

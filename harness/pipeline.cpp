@@ -359,6 +359,7 @@ PipelineResult run_pipeline(const Pipeline& p, const Dataset& dataset, const Pip
 
   PipelineResult result;
   result.pipeline = p.name;
+  result.overrides = o.settings;
   result.run.dataset = dataset.name;
   result.run.seed = o.seed;
   result.run.shard = o.shard;
@@ -423,12 +424,19 @@ std::string pipeline_report_md(const Pipeline& p, const PipelineResult& r) {
                               p.name, p.summary, p.citation.text());
   for (std::size_t i = 0; i < p.steps.size(); ++i) {
     std::string set;
-    for (const auto& [k, v] : p.steps[i].settings) set += fmt::format("{}{}={}", set.empty() ? "" : ", ", k, v);
+    for (const auto& [k, v] : merged(p.steps[i].settings, r.overrides, p.steps[i].stage))
+      set += fmt::format("{}{}={}", set.empty() ? "" : ", ", k, v);
     s += fmt::format("| {} | {} | {} | {} |\n", i + 1, p.steps[i].stage, set.empty() ? "defaults" : set,
                      p.steps[i].per_view ? "each raw view" : p.steps[i].per_leaf ? "each predicted leaf" : "the plant");
   }
   s += "\nMethods:";
-  for (const auto& m : p.measures) s += " " + m.method;
+  for (const auto& m : p.measures) {
+    s += " `" + m.method + "`";
+    std::string set;
+    for (const auto& [k, v] : merged(m.settings, r.overrides, m.method))
+      set += fmt::format("{}{}={}", set.empty() ? "" : ", ", k, v);
+    if (!set.empty()) s += " (" + set + ")";
+  }
   s += "\n";
   if (!p.choices.empty()) {
     s += "\nWhere the sequence is ours:\n\n";

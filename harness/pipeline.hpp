@@ -118,6 +118,7 @@ struct PipelineResult {
   RunResult run;                       // rows in plant order, then plant methods, then matched leaves
   std::vector<PlantRecord> plants;
   std::vector<StageRecord> stages;     // plant order, then step order
+  std::map<std::string, Settings> overrides;  // the run's settings over the pipeline's
 };
 
 [[nodiscard]] PipelineResult run_pipeline(const Pipeline& pipeline, const Dataset& dataset,

@@ -395,3 +395,42 @@ TEST(Cli, ARunReplacesTheOutputsOfAnEarlierOne) {
   EXPECT_FALSE(fs::exists(out / "plots" / "leaf_inclination.png"));
   EXPECT_TRUE(fs::exists(out / "plots" / "leaf_length.png"));
 }
+
+TEST(Cli, PipelinesAreListedAndRunOnADataset) {
+  const auto l = run_cli("list pipelines");
+  ASSERT_EQ(l.code, 0) << l.err;
+  EXPECT_NE(l.out.find("eggplant-lw\tleaf\tfilter.radius_outlier,smooth.mls\t"), std::string::npos) << l.out;
+  EXPECT_NE(l.out.find("lettuce-kinect\tplant\t"), std::string::npos);
+  const auto st = run_cli("list stages");
+  ASSERT_EQ(st.code, 0);
+  EXPECT_NE(st.out.find("seg.pot_cone\tlettuce-kinect 2.5"), std::string::npos);
+  const auto unknown = run_cli("run --pipeline nope --dataset .");
+  EXPECT_EQ(unknown.code, 2);
+  EXPECT_NE(unknown.err.find("known: "), std::string::npos) << unknown.err;
+  EXPECT_EQ(run_cli("run --pipeline eggplant-lw --methods 'lw.*' --dataset .").code, 2);
+  const auto data = scratch() / "pipeline_eggplant";
+  ASSERT_EQ(run_cli("synth --preset eggplant-kinect --count 3 --seed 2 --out " + data.string()).code, 0);
+  const auto out = scratch() / "pipeline_eggplant_out";
+  const auto bad = run_cli(fmt_args("run --pipeline eggplant-lw --dataset {} --out {} --set smooth.mls:radius=-1",
+                                    data.string(), out.string()));
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("radius"), std::string::npos) << bad.err;
+  const auto r = run_cli(fmt_args("run --pipeline eggplant-lw --dataset {} --out {} --bootstrap 20 --set "
+                                  "smooth.mls:radius=0.008",
+                                  data.string(), out.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"results.csv", "summary.csv", "summary.json", "report.md", "segmentation.csv", "matches.csv",
+                        "stages.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto report = slurp(out / "report.md");
+  EXPECT_NE(report.find("## Pipeline eggplant-lw"), std::string::npos);
+  EXPECT_NE(report.find("| 2 | smooth.mls | radius=0.008 |"), std::string::npos) << report;
+  // 3 leaves x 2 stages, every one ok.
+  const auto stages = slurp(out / "stages.csv");
+  EXPECT_EQ(std::count(stages.begin(), stages.end(), '\n'), 7) << stages;
+  std::size_t ok = 0;
+  for (auto at = stages.find(",ok,"); at != std::string::npos; at = stages.find(",ok,", at + 1)) ++ok;
+  EXPECT_EQ(ok, 6u) << stages;
+  const auto results = slurp(out / "results.csv");
+  EXPECT_NE(results.find("lw.geodesic_astar,leaf_length"), std::string::npos);
+}
