@@ -1,0 +1,23 @@
+# eggplant-lw 2.1-3 with the paper's pre-processing: each hand-segmented
+# Kinect v2 leaf is cleaned by PCL-style radius outlier removal and smoothed
+# by moving least squares (the paper cites PCL's tutorials, refs. 43-44,
+# without parameters: the stages' defaults, ours) before the length and
+# width methods. The same 20 leaves as eggplant-lw.yaml (same preset, count
+# and seed), so the two reports compare raw against pre-processed points.
+name: eggplant-lw-pipeline
+description: Leaf length and width of 20 eggplant leaves after the paper's outlier removal and MLS smoothing (run --pipeline eggplant-lw).
+preset: eggplant-kinect
+count: 20
+seed: 1
+pipeline: eggplant-lw
+published:
+  file: eggplant-lw_summary.csv
+  metric: r2
+  method_prefix: "lw."
+sweeps:
+  - name: noise
+    parameter: noise_mm
+    values: [0, 0.5, 1, 2, 3]
+    sensor: ideal
+    density_per_mm2: 1
+    metric: mape
