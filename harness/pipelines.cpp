@@ -37,11 +37,13 @@ const std::vector<Pipeline>& builtin_pipelines() {
       p.citation = {"eggplant-lw", "2.1-2.2"};
       p.summary = "hand-segmented Kinect leaves: radius outlier removal and MLS smoothing (PCL tutorials, refs. 43-44), "
                   "then the length and width methods";
-      p.steps = {{"filter.radius_outlier", {}, false, false}, {"smooth.mls", {}, false, false}};
+      p.steps = {{"filter.radius_outlier", {{"radius", "0.01"}}, false, false}, {"smooth.mls", {}, false, false}};
       p.measures = {{"lw.cross_section", {}}, {"lw.cutting_plane", {}}, {"lw.geodesic_dijkstra", {}},
                     {"lw.geodesic_astar", {}}, {"lw.chord", {}}};
-      p.choices = {"radius outlier and MLS parameters are not printed: the stages' defaults (radius 5 mm, 5 "
-                   "neighbours; MLS radius 0.01 m, lettuce-kinect's MlsRadius)",
+      p.choices = {"radius outlier and MLS parameters are not printed (ours): outlier radius 0.01 m with 5 "
+                   "neighbours, 3-4 Kinect v2 pixel spacings at 1 m (the stage's 5 mm default removed 25 % of these "
+                   "leaves' points, their edges, and shortened the geodesic lengths by 6 %); MLS radius 0.01 m "
+                   "(lettuce-kinect's MlsRadius)",
                    "key points stay those the operator picked on the raw leaf"};
       v.push_back(std::move(p));
     }
