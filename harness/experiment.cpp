@@ -54,7 +54,31 @@ std::string run_capture(const std::string& command) {
 struct Configured {
   RunResult run;
   std::vector<SummaryRow> summary;
+  std::string segmentation_md;  // pipelines: leaves found per plant
 };
+
+std::string share_text(double v) { return std::isfinite(v) ? fmt::format("{:.3f}", v) : "–"; }
+
+// Per plant: leaves found of leaves true (mvs-ornamentals III-C's count) and
+// the point precision / recall of leaf and stem (III-B).
+std::string segmentation_table(const PipelineResult& r) {
+  std::string md;
+  for (const auto& p : r.plants) {
+    if (md.empty())
+      md = "\n## Segmentation per plant (harness/organ_match.hpp rules)\n\n| plant | group | status | leaves found / "
+           "true | predicted | leaf precision | leaf recall | stem precision | stem recall |\n| --- | --- | --- | "
+           "---: | ---: | ---: | ---: | ---: | ---: |\n";
+    if (!p.segmentation) {
+      md += fmt::format("| {} | {} | {} | | | | | | |\n", p.plant_id, p.group, p.ok ? "not scored" : "stopped: " + p.error);
+      continue;
+    }
+    const auto& g = *p.segmentation;
+    md += fmt::format("| {} | {} | ok | {}/{} | {} | {} | {} | {} | {} |\n", p.plant_id, p.group, g.leaves_found,
+                      g.leaves_true, g.leaves_predicted, share_text(g.leaf_precision), share_text(g.leaf_recall),
+                      share_text(g.stem_precision), share_text(g.stem_recall));
+  }
+  return md;
+}
 
 Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOptions so, const ExperimentContext& ctx,
                          const std::string& title) {
@@ -84,6 +108,7 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
                       {"matches.csv", matches_csv(pr)},
                       {"stages.csv", stages_csv(pr)}};
     c.run = pr.run;
+    c.segmentation_md = segmentation_table(pr);
   } else {
     c.run = run_methods(ds, builtin_registry().match(e.methods), ro);
   }
@@ -492,6 +517,7 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
     md += "- plant rows: the plant's own points only (leaves, petioles, stem; segmentation assumed perfect)\n";
   if (!ctx.command_line.empty()) md += fmt::format("- command: `{}`\n", ctx.command_line);
   md += "- the main run's full report: [run/report.md](run/report.md)\n";
+  md += main.segmentation_md;
 
   for (const auto& p : e.published) md += published_section(e, p, main, ctx);
   for (const auto& f : e.fits) md += fits_section(e, f, main, ctx);

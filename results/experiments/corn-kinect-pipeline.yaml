@@ -1,0 +1,26 @@
+# corn-kinect Table 1 and its height and leaf-area figures from raw
+# simulated Kinect views: the paper's whole pipeline (run --pipeline
+# corn-kinect: box ("direct") filter and statistical filter per view;
+# registration: the rig's poses, then ICP; bounding-box (voxel)
+# simplification at 0.0078; stem and leaf segmentation) on the corn-kinect
+# preset's 20 plants, 10 views at 36 deg. The paper's "R²" is Pearson's r
+# (paper-tables README): compared with our pearson_r.
+name: corn-kinect-pipeline
+description: corn-kinect's whole pipeline from 10 raw Kinect views of 20 maize plants (Table 1, height and leaf area).
+preset: corn-kinect
+count: 20
+seed: 1
+pipeline: corn-kinect
+write_views: true
+published:
+  - file: corn-kinect_summary.csv
+    metric: mape
+    column: published_mape_pct
+    traits: {stalk_long_axis: stem_major_axis, stalk_short_axis: stem_minor_axis, plant_height: height_extent}
+    methods: {stalk_long_axis: stem.ransac_ellipse, stalk_short_axis: stem.ransac_ellipse, plant_height: height.extent,
+              leaf_area: area.gpt_mesh}
+  - file: corn-kinect_summary.csv
+    metric: pearson_r
+    column: published_r2
+    traits: {plant_height: height_extent}
+    methods: {plant_height: height.extent, leaf_area: area.gpt_mesh}

@@ -1,0 +1,29 @@
+# corn-tof Tables 1-3 from raw simulated SR4000 views: the paper's whole
+# pipeline (run --pipeline corn-tof: per-view statistical filter k = 10,
+# alpha = 10; turntable rotation by the acquisition angle; ICP m = 100,
+# r = 0.256 deg, t = 0.0003 m; merged statistical filter k = 30, alpha =
+# 0.05; slice / ellipse stem; leaf cutting; MLS per leaf; then the stem,
+# height, leaf and angle methods) on the corn-tof-v3 preset's 5 V3 plants,
+# 72 views at 5 deg. Table 3's figures beside ours (its "R²" is the squared
+# Pearson r: our r2).
+name: corn-tof-pipeline
+description: corn-tof's whole pipeline from 72 raw SR4000 views of 5 V3 corn plants (Tables 1-3).
+preset: corn-tof-v3
+count: 5
+seed: 1
+pipeline: corn-tof
+write_views: true
+published:
+  - file: corn-tof_table3_summary.csv
+    metric: r2
+    traits: {leaf_angle_plane_fit: leaf_angle, leaf_angle_skeleton: leaf_angle}
+    methods: {stem_major_axis: stem.slice_ellipse, stem_minor_axis: stem.slice_ellipse, stem_height: height.stem,
+              leaf_area: area.boundary_polygon, leaf_length: lw.boundary_polygon,
+              leaf_angle_plane_fit: angle.ransac_plane, leaf_angle_skeleton: angle.skeleton}
+  - file: corn-tof_table3_summary.csv
+    metric: mape
+    column: published_mape_pct
+    traits: {leaf_angle_plane_fit: leaf_angle, leaf_angle_skeleton: leaf_angle}
+    methods: {stem_major_axis: stem.slice_ellipse, stem_minor_axis: stem.slice_ellipse, stem_height: height.stem,
+              leaf_area: area.boundary_polygon, leaf_length: lw.boundary_polygon,
+              leaf_angle_plane_fit: angle.ransac_plane, leaf_angle_skeleton: angle.skeleton}
