@@ -2,7 +2,6 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <array>
@@ -229,18 +228,6 @@ const OptionBinder<VoxelFilterOptions>& voxel_binder() {
   return b;
 }
 
-struct VoxelKey {
-  std::int64_t z, y, x;
-  std::uint32_t index;
-  friend bool operator<(const VoxelKey& a, const VoxelKey& b) {
-    if (a.z != b.z) return a.z < b.z;
-    if (a.y != b.y) return a.y < b.y;
-    if (a.x != b.x) return a.x < b.x;
-    return a.index < b.index;
-  }
-  [[nodiscard]] bool same_voxel(const VoxelKey& o) const { return z == o.z && y == o.y && x == o.x; }
-};
-
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -343,22 +330,45 @@ VoxelResult voxel_filter(const PointCloud& cloud, double spacing) {
   check_cloud(cloud, kVoxelId);
   const std::size_t n = cloud.size();
   const double inv = 1.0 / spacing;  // PCL multiplies by the inverse leaf size
-  constexpr double kLimit = 4.0e18;
-  std::vector<VoxelKey> keys(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  constexpr double kLimit = 1.0e18;
+  // Integer voxel coordinates, then one 64-bit key per point ordered as PCL
+  // orders its voxels (z slowest, then y, then x), relative to the lowest
+  // voxel: a sort of (key, index) pairs, a total order, so the result does
+  // not depend on the sort's stability. Two passes over the points (the
+  // lowest and highest voxel, then the keys) instead of storing the
+  // coordinates.
+  const auto voxel = [&](std::size_t i) {
     const Vec3 c = (cloud.points[i] * inv).array().floor().matrix();
     if (!(c.cwiseAbs().maxCoeff() < kLimit))
       fail(fmt::format("{}: spacing {} m is too small for point {} at ({}, {}, {}): voxel index overflows", kVoxelId,
                        spacing, i, cloud.points[i].x(), cloud.points[i].y(), cloud.points[i].z()));
-    keys[i] = {static_cast<std::int64_t>(c.z()), static_cast<std::int64_t>(c.y()), static_cast<std::int64_t>(c.x()),
-               static_cast<std::uint32_t>(i)};
+    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(c.x()), static_cast<std::int64_t>(c.y()),
+                                       static_cast<std::int64_t>(c.z())};
+  };
+  std::array<std::int64_t, 3> lo = voxel(0), hi = lo;
+  for (std::size_t i = 1; i < n; ++i) {
+    const auto c = voxel(i);
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
   }
-  tbb::parallel_sort(keys.begin(), keys.end());  // a total order: the same result whatever the threads
+  const double span = static_cast<double>(hi[0] - lo[0] + 1) * static_cast<double>(hi[1] - lo[1] + 1) *
+                      static_cast<double>(hi[2] - lo[2] + 1);
+  if (!(span < 1.8e19))
+    fail(fmt::format("{}: spacing {} m is too small for the cloud's extent: {:.3g} voxels in its box", kVoxelId,
+                     spacing, span));
+  const auto nx = static_cast<std::uint64_t>(hi[0] - lo[0] + 1), ny = static_cast<std::uint64_t>(hi[1] - lo[1] + 1);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto c = voxel(i);
+    const auto x = static_cast<std::uint64_t>(c[0] - lo[0]), y = static_cast<std::uint64_t>(c[1] - lo[1]),
+               z = static_cast<std::uint64_t>(c[2] - lo[2]);
+    keys[i] = {(z * ny + y) * nx + x, static_cast<std::uint32_t>(i)};
+  }
+  std::sort(keys.begin(), keys.end());
   VoxelResult r;
   r.voxel_of.assign(n, 0);
   std::vector<std::size_t> starts;
   for (std::size_t k = 0; k < n; ++k)
-    if (k == 0 || !keys[k].same_voxel(keys[k - 1])) starts.push_back(k);
+    if (k == 0 || keys[k].first != keys[k - 1].first) starts.push_back(k);
   starts.push_back(n);
   const std::size_t voxels = starts.size() - 1;
   PointCloud& out = r.cloud;
@@ -367,22 +377,22 @@ VoxelResult voxel_filter(const PointCloud& cloud, double spacing) {
   if (cloud.has_colors()) out.colors.resize(voxels);
   if (cloud.has_normals()) out.normals.resize(voxels);
   if (cloud.has_labels()) out.labels.resize(voxels);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, voxels, 512), [&](const tbb::blocked_range<std::size_t>& range) {
+  {
     std::vector<int> labels;
-    for (std::size_t v = range.begin(); v != range.end(); ++v) {
+    for (std::size_t v = 0; v < voxels; ++v) {
       const std::size_t first = starts[v], last = starts[v + 1], count = last - first;
       const double w = 1.0 / static_cast<double>(count);
       r.counts[v] = count;
       Vec3 sum = Vec3::Zero();
       for (std::size_t k = first; k < last; ++k) {
-        sum += cloud.points[keys[k].index];
-        r.voxel_of[keys[k].index] = v;
+        sum += cloud.points[keys[k].second];
+        r.voxel_of[keys[k].second] = v;
       }
       out.points[v] = sum * w;
       if (cloud.has_colors()) {
         std::array<double, 3> c{0, 0, 0};
         for (std::size_t k = first; k < last; ++k) {
-          const Rgb& x = cloud.colors[keys[k].index];
+          const Rgb& x = cloud.colors[keys[k].second];
           c[0] += x.r, c[1] += x.g, c[2] += x.b;
         }
         const auto q = [&](double s) { return static_cast<std::uint8_t>(std::clamp(std::lround(s * w), 0L, 255L)); };
@@ -390,13 +400,13 @@ VoxelResult voxel_filter(const PointCloud& cloud, double spacing) {
       }
       if (cloud.has_normals()) {
         Vec3 m = Vec3::Zero();
-        for (std::size_t k = first; k < last; ++k) m += cloud.normals[keys[k].index];
+        for (std::size_t k = first; k < last; ++k) m += cloud.normals[keys[k].second];
         const double len = m.norm();
-        out.normals[v] = len > 1e-12 ? Vec3(m / len) : cloud.normals[keys[first].index];
+        out.normals[v] = len > 1e-12 ? Vec3(m / len) : cloud.normals[keys[first].second];
       }
       if (cloud.has_labels()) {
         labels.clear();
-        for (std::size_t k = first; k < last; ++k) labels.push_back(cloud.labels[keys[k].index]);
+        for (std::size_t k = first; k < last; ++k) labels.push_back(cloud.labels[keys[k].second]);
         std::sort(labels.begin(), labels.end());
         int best = labels[0];
         std::size_t best_count = 0;
@@ -409,7 +419,7 @@ VoxelResult voxel_filter(const PointCloud& cloud, double spacing) {
         out.labels[v] = best;
       }
     }
-  });
+  }
   return r;
 }
 

@@ -63,7 +63,8 @@
 //     mean, renormalised (a zero mean keeps the normal of the voxel's first
 //     point); label = the most frequent, ties to the smaller label. PCL's
 //     int32 voxel-index overflow (it refuses small spacings on large extents)
-//     does not exist here: keys are 64-bit. The merged points leave nothing
+//     does not exist here: keys are 64-bit (up to 1.8e19 voxels in the
+//     cloud's box). The merged points leave nothing
 //     to put in a part; report values say how many went in.
 //
 // Every function throws tb::Error naming its stage and the offending value on

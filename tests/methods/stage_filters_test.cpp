@@ -6,7 +6,8 @@
 // set); filter.voxel on constructed voxels (centroids, colours, normals,
 // labels) and against PCL's VoxelGrid (same count, order and centroids);
 // each stage through the registry (parts, report values, labels travelling
-// with their points) and its errors.
+// with their points) and its errors; corn-tof's two statistical passes on
+// simulated SR4000 scans (fractions removed, plant points kept).
 //
 // PCL works in float. The clouds compared with PCL have float-exact
 // coordinates, and each comparison first asserts that no point's decision
@@ -22,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 #include "core/random.hpp"
@@ -29,6 +31,8 @@
 #include "methods/stage.hpp"
 #include "methods/stage/filters.hpp"
 #include "support/errors.hpp"
+#include "synthetic/presets.hpp"
+#include "synthetic/scene.hpp"
 
 using namespace tb;
 using tb::test::message_of;
@@ -451,5 +455,50 @@ TEST(StageFilters, VoxelMatchesPclVoxelGrid) {
       worst = std::max(worst, (r.cloud.points[v] - out[v].getVector3fMap().cast<double>()).norm());
     EXPECT_LT(worst, 1e-6) << "spacing " << spacing;  // PCL sums in float
     EXPECT_LT(r.cloud.size(), pts.size() / 4);
+  }
+}
+
+// --- synthetic sweep: corn-tof's two statistical passes on a simulated scan ---
+
+TEST(StageFilters, StatisticalOutlierPassesOnSyntheticCornTofScans) {
+  // corn-tof 3.1 reports the per-view pass (k = 10, alpha = 10) removing
+  // 0.2 % of each view and the merged pass (k = 30, alpha = 0.05) 18 % of
+  // the merged cloud. On simulated SR4000 scans (72 views, flying pixels
+  // labelled background) we measure the same fractions and what they take:
+  // plant points (stem, leaves) kept, background points removed.
+  const auto is_plant = [](int l) { return l == organ::stem || l == organ::petiole || organ::is_leaf(l); };
+  for (int index : {0, 1}) {
+    SampleOptions so;
+    so.keep_views = true;
+    const SyntheticSample s = make_sample(find_preset("corn-tof-v3"), index, 1, so);
+    std::size_t view_points = 0, view_removed = 0;
+    for (const auto& v : s.views) {
+      const auto kept = statistical_outlier_keep(v.frame.cloud.points, 10, 10.0);
+      view_points += v.frame.cloud.size();
+      view_removed += v.frame.cloud.size() - kept.size();
+    }
+    const auto merged = statistical_outlier(s.scan.points, 30, 0.05);
+    std::size_t plant = 0, plant_kept = 0, background = 0, background_removed = 0;
+    std::vector<char> kept(s.scan.size(), 0);
+    for (auto i : merged.split.kept) kept[i] = 1;
+    for (std::size_t i = 0; i < s.scan.size(); ++i) {
+      const int l = s.scan.labels[i];
+      if (is_plant(l)) ++plant, plant_kept += kept[i];
+      if (l == organ::background) ++background, background_removed += !kept[i];
+    }
+    const double per_view = double(view_removed) / double(view_points);
+    const double removed = double(merged.split.removed.size()) / double(s.scan.size());
+    const double recall = double(plant_kept) / double(plant);
+    const double bg = background ? double(background_removed) / double(background) : 1.0;
+    std::printf("[ corn-tof-v3 #%d ] per view (10, 10): %.2f %% of %zu removed (paper 0.2 %%); merged (30, 0.05): "
+                "%.1f %% of %zu removed (paper 18 %%), plant points kept %.1f %%, background removed %.1f %% of %zu\n",
+                index, 100 * per_view, view_points, 100 * removed, s.scan.size(), 100 * recall, 100 * bg, background);
+    // Measured: 0.12-0.13 % per view, 11.2-11.4 % merged, 93-94 % of the
+    // plant kept, 98.8 % of the background (flying pixels) removed.
+    EXPECT_LT(per_view, 0.005);
+    EXPECT_GT(removed, 0.05);
+    EXPECT_LT(removed, 0.3);
+    EXPECT_GT(recall, 0.88);
+    EXPECT_GT(bg, 0.95);
   }
 }
