@@ -77,18 +77,33 @@ Projected project(const Vec3& q, std::span<const Vec3> pts, const std::vector<st
   if (o.order < 2 || count < 6) return out;
   const Vec3 v_axis = n.unitOrthogonal();
   const Vec3 u_axis = n.cross(v_axis);
-  Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Zero();
-  Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+  // The normal equations of the weighted fit, from the 15 weighted moments
+  // M[a][b] = sum w u^a v^b (a + b <= 4) and the 6 of the heights: the
+  // matrix of the terms t = (1, v, v^2, u, u v, u^2) (PCL's order: u power
+  // outer, v power inner) is A_ij = M[a_i + a_j][b_i + b_j].
+  double m00 = 0, m10 = 0, m01 = 0, m20 = 0, m11 = 0, m02 = 0, m30 = 0, m21 = 0, m12 = 0, m03 = 0, m40 = 0, m31 = 0,
+         m22 = 0, m13 = 0, m04 = 0;
+  double f00 = 0, f01 = 0, f02 = 0, f10 = 0, f11 = 0, f20 = 0;
   for (const auto& [pos, d2] : nb) {
     const Vec3 d = pts[pos] - m;
     const double w = std::exp(-d.squaredNorm() * inv_h2);
     const double u = d.dot(u_axis), v = d.dot(v_axis), f = d.dot(n);
-    Eigen::Matrix<double, 6, 1> t;
-    t << 1.0, v, v * v, u, u * v, u * u;  // PCL's term order (u power outer, v power inner)
-    a.selfadjointView<Eigen::Lower>().rankUpdate(t, w);
-    rhs += (w * f) * t;
+    const double wu = w * u, wv = w * v, wuu = wu * u, wuv = wu * v, wvv = wv * v;
+    m00 += w, m10 += wu, m01 += wv, m20 += wuu, m11 += wuv, m02 += wvv;
+    m30 += wuu * u, m21 += wuu * v, m12 += wuv * v, m03 += wvv * v;
+    m40 += wuu * u * u, m31 += wuu * u * v, m22 += wuu * v * v, m13 += wuv * v * v, m04 += wvv * v * v;
+    f00 += w * f, f01 += wv * f, f02 += wvv * f, f10 += wu * f, f11 += wuv * f, f20 += wuu * f;
   }
-  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(a.selfadjointView<Eigen::Lower>());
+  Eigen::Matrix<double, 6, 6> a;
+  a << m00, m01, m02, m10, m11, m20,  //
+      m01, m02, m03, m11, m12, m21,   //
+      m02, m03, m04, m12, m13, m22,   //
+      m10, m11, m12, m20, m21, m30,   //
+      m11, m12, m13, m21, m22, m31,   //
+      m20, m21, m22, m30, m31, m40;
+  Eigen::Matrix<double, 6, 1> rhs;
+  rhs << f00, f01, f02, f10, f11, f20;
+  const Eigen::LLT<Eigen::Matrix<double, 6, 6>> llt(a);
   if (llt.info() != Eigen::Success) return out;
   const Eigen::Matrix<double, 6, 1> c = llt.solve(rhs);
   if (!c.allFinite()) return out;
