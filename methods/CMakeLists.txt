@@ -4,3 +4,4 @@
 file(GLOB TB_METHOD_SOURCES CONFIGURE_DEPENDS *.cpp */*.cpp)
 tb_library(tb_methods ${TB_METHOD_SOURCES})
 target_link_libraries(tb_methods PUBLIC tb_core PRIVATE fmt::fmt nanoflann::nanoflann TBB::tbb tb_pcl CGAL::CGAL OpenMeshCore)
+target_link_libraries(tb_methods PRIVATE opencv_core opencv_imgproc)  # corn-tof raster steps (methods/stem, methods/stage/corn_leaf_cut)

@@ -123,7 +123,8 @@ TEST(Registry, BuiltinCatalogueIsRegisteredAndCited) {
                          "area.gpt_mesh", "area.projection_2d", "area.facet_delaunay", "area.boundary_polygon",
                          "perimeter.boundary_edges", "area.mesh_total", "area.projected_grid", "volume.tetra_grid",
                          "volume.convex_hull", "volume.alpha_shape", "height.relative", "height.absolute_soil",
-                         "height.absolute_plant_bottom"}) {
+                         "height.absolute_plant_bottom", "stem.slice_ellipse", "stem.ransac_ellipse",
+                         "angle.ransac_plane", "angle.skeleton", "height.stem", "height.extent"}) {
     const Method* m = reg.find(id);
     ASSERT_NE(m, nullptr) << id;
     EXPECT_FALSE(m->citation.section.empty()) << id;

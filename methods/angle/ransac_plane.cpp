@@ -1,0 +1,146 @@
+#include "methods/angle/ransac_plane.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "methods/common/pca.hpp"
+#include "methods/method.hpp"
+#include "methods/stage.hpp"
+
+namespace tb {
+namespace {
+
+constexpr const char* kId = "angle.ransac_plane";
+
+void check(const RansacPlaneOptions& o) {
+  if (!(o.radius > 0.0 && o.radius <= 10.0)) fail(fmt::format("{}: radius must lie in (0, 10] m, got {}", kId, o.radius));
+  if (!(o.probability > 0.0 && o.probability < 1.0))
+    fail(fmt::format("{}: probability must lie in (0, 1), got {}", kId, o.probability));
+  if (o.max_iterations < 1) fail(fmt::format("{}: max_iterations must be >= 1, got {}", kId, o.max_iterations));
+  if (!(o.inlier_distance > 0.0 && o.inlier_distance <= 1.0))
+    fail(fmt::format("{}: inlier_distance must lie in (0, 1] m, got {}", kId, o.inlier_distance));
+  if (!(o.stem_window >= 0.0 && o.stem_window <= 10.0))
+    fail(fmt::format("{}: stem_window must lie in [0, 10] m, got {}", kId, o.stem_window));
+}
+
+}  // namespace
+
+double ransac_iterations(double p, double w, int max_iterations) {
+  const double cap = static_cast<double>(max_iterations);
+  if (!(w > 0.0)) return cap;
+  const double w3 = w * w * w;
+  if (w3 >= 1.0) return 0.0;
+  return std::min(cap, std::log(1.0 - p) / std::log(1.0 - w3));
+}
+
+RansacPlaneResult angle_ransac_plane(std::span<const Vec3> leaf, const Line3& axis, const RansacPlaneOptions& o,
+                                     std::uint64_t seed) {
+  check(o);
+  std::vector<Vec3> near;
+  for (const auto& p : leaf)
+    if (axis.distance(p) <= o.radius) near.push_back(p);
+  RansacPlaneResult r;
+  r.axis = axis;
+  r.near_points = near.size();
+  if (near.size() < 3)
+    fail(fmt::format("{}: {} leaf points within {} m of the stem axis, a plane needs 3", kId, near.size(), o.radius));
+  const std::size_t n = near.size();
+  Rng rng(seed);
+  double k = o.max_iterations;
+  Vec3 best_n = Vec3::UnitZ(), best_p = near[0];
+  std::size_t best = 0;
+  bool found = false;
+  while (static_cast<double>(r.iterations) < k && r.iterations < static_cast<std::size_t>(o.max_iterations)) {
+    ++r.iterations;
+    const std::size_t i = rng.below(n);
+    std::size_t j = rng.below(n - 1);
+    j += j >= i;
+    std::size_t l = rng.below(n - 2);
+    for (const std::size_t m : {std::min(i, j), std::max(i, j)}) l += l >= m;  // distinct from both
+    const Vec3 nrm = (near[j] - near[i]).cross(near[l] - near[i]);
+    const double len = nrm.norm();
+    if (!(len > 1e-30)) continue;
+    const Vec3 u = nrm / len;
+    std::size_t in = 0;
+    for (const auto& p : near) in += std::abs(u.dot(p - near[i])) <= o.inlier_distance;
+    if (!found || in > best) {
+      found = true;
+      best = in;
+      best_n = u;
+      best_p = near[i];
+      k = ransac_iterations(o.probability, static_cast<double>(best) / static_cast<double>(n), o.max_iterations);
+    }
+  }
+  if (!found) fail(fmt::format("{}: the {} leaf points near the stem are collinear: no plane", kId, n));
+  if (o.refine) {
+    std::vector<Vec3> in;
+    for (const auto& p : near)
+      if (std::abs(best_n.dot(p - best_p)) <= o.inlier_distance) in.push_back(p);
+    try {
+      best_n = pca_frame(in, kId, true).axis(2).normalized();
+    } catch (const Error&) {
+      // collinear inliers: keep the three-point plane
+    }
+  }
+  r.normal = best_n;
+  r.inliers = best;
+  r.leaf_angle = std::asin(std::min(1.0, std::abs(best_n.dot(axis.direction)))) * 180.0 / std::numbers::pi;
+  return r;
+}
+
+namespace {
+
+const OptionBinder<RansacPlaneOptions>& binder() {
+  static const OptionBinder<RansacPlaneOptions> b = [] {
+    OptionBinder<RansacPlaneOptions> o;
+    const std::string paper = "corn-tof 3.4";
+    o.option("radius", &RansacPlaneOptions::radius, 1e-6, 10.0, "m", "leaf points this close to the stem axis", paper);
+    o.option("probability", &RansacPlaneOptions::probability, 1e-6, 1.0 - 1e-9, "",
+             "p: probability of drawing one all-inlier sample", paper);
+    o.option("max_iterations", &RansacPlaneOptions::max_iterations, 1, 1e7, "count", "most RANSAC iterations", paper);
+    o.option("inlier_distance", &RansacPlaneOptions::inlier_distance, 1e-9, 1.0, "m",
+             "a point this close to the plane is an inlier", "ours: not printed");
+    o.option("refine", &RansacPlaneOptions::refine, 0, 1, "", "least-squares refit of the kept plane to its inliers",
+             "ours: PCL SACSegmentation's optimize-coefficients default");
+    o.option("stem_window", &RansacPlaneOptions::stem_window, 0.0, 10.0, "m",
+             "stem axis from the stem points this far along it from the leaf's junction; 0 = all stem points",
+             "ours: the paper's axis is the stem cylinder's centre line");
+    return o;
+  }();
+  return b;
+}
+
+}  // namespace
+
+void register_angle_ransac_plane(Registry& registry) {
+  Method m;
+  m.id = kId;
+  m.level = Level::Leaf;
+  m.traits = {Trait::LeafAngle};
+  m.citation = {"corn-tof", "2.4.3, 3.4"};
+  m.summary = "RANSAC plane (adaptive k) of the leaf points within 0.05 m of the stem axis; angle between plane and "
+              "axis";
+  m.options = binder().specs();
+  m.measure = [](const Sample& sample, const MethodCall& call) {
+    const auto o = binder().apply(kId, call.settings);
+    const auto it = sample.parts.find(kPartStem);
+    if (it == sample.parts.end() || it->second.empty())
+      fail(fmt::format("{}: the leaf sample has no '{}' part (its plant's stem points, which the pipeline supplies): "
+                       "no stem axis",
+                       kId, kPartStem));
+    const Line3 axis = stem_axis_near_leaf(it->second.points, sample.cloud.points, o.stem_window, sample.frame.up, kId);
+    const RansacPlaneResult r = angle_ransac_plane(sample.cloud.points, axis, o, call.seed);
+    Measurement out;
+    out.values[Trait::LeafAngle] = r.leaf_angle;
+    out.notes.push_back(fmt::format("{} leaf points within {} m of the stem axis, {} inliers after {} iterations",
+                                    r.near_points, o.radius, r.inliers, r.iterations));
+    return out;
+  };
+  registry.add(std::move(m));
+}
+
+}  // namespace tb

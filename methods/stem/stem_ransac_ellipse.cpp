@@ -1,0 +1,224 @@
+#include "methods/stem/stem_ransac_ellipse.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <numbers>
+#include <numeric>
+
+#include "core/error.hpp"
+#include "core/random.hpp"
+#include "methods/method.hpp"
+#include "methods/stage.hpp"
+
+namespace tb {
+namespace {
+
+constexpr const char* kId = "stem.ransac_ellipse";
+
+void check(const RansacEllipseOptions& o) {
+  if (!(o.section_height >= 0.0 && o.section_height <= 10.0))
+    fail(fmt::format("{}: section_height must lie in [0, 10] m, got {}", kId, o.section_height));
+  if (!(o.section_half_thickness >= 1e-5 && o.section_half_thickness <= 1.0))
+    fail(fmt::format("{}: section_half_thickness must lie in [1e-5, 1] m, got {}", kId, o.section_half_thickness));
+  if (!(o.inlier_distance > 0.0 && o.inlier_distance <= 1.0))
+    fail(fmt::format("{}: inlier_distance must lie in (0, 1] m, got {}", kId, o.inlier_distance));
+  if (o.max_fits < 1) fail(fmt::format("{}: max_fits must be >= 1, got {}", kId, o.max_fits));
+}
+
+// Least squares of [x², xy, y², x, y] theta = -1 over `pts[idx]`.
+bool fit_conic(std::span<const Eigen::Vector2d> pts, std::span<const std::size_t> idx, double conic[5]) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(idx.size()), 5);
+  for (std::size_t r = 0; r < idx.size(); ++r) {
+    const auto& p = pts[idx[r]];
+    m.row(static_cast<Eigen::Index>(r)) << p.x() * p.x(), p.x() * p.y(), p.y() * p.y(), p.x(), p.y();
+  }
+  const Eigen::VectorXd rhs = -Eigen::VectorXd::Ones(static_cast<Eigen::Index>(idx.size()));
+  const Eigen::VectorXd t = m.colPivHouseholderQr().solve(rhs);
+  if (!t.allFinite()) return false;
+  for (int k = 0; k < 5; ++k) conic[k] = t[k];
+  return true;
+}
+
+// Distance from p to the ellipse along the ray from its centre (ours, see header).
+double radial_distance(const Ellipse2& e, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d d = p - e.centre;
+  const double c = std::cos(e.angle), s = std::sin(e.angle);
+  const double u = c * d.x() + s * d.y(), v = -s * d.x() + c * d.y();
+  const double a = 0.5 * e.major, b = 0.5 * e.minor;
+  const double k = std::sqrt(u * u / (a * a) + v * v / (b * b));
+  if (k == 0.0) return b;  // the centre: at least the short semi-axis away
+  return d.norm() * std::abs(1.0 - 1.0 / k);
+}
+
+std::size_t count_inliers(std::span<const Eigen::Vector2d> pts, const Ellipse2& e, double limit) {
+  std::size_t n = 0;
+  for (const auto& p : pts) n += radial_distance(e, p) <= limit;
+  return n;
+}
+
+}  // namespace
+
+bool conic_ellipse(const double q[5], Ellipse2& e) {
+  const double A = q[0], B = q[1], C = q[2], D = q[3], E = q[4];
+  const double det = 4.0 * A * C - B * B;
+  if (!(det > 0.0) || !std::isfinite(det)) return false;
+  const double X = (B * E - 2.0 * C * D) / det, Y = (B * D - 2.0 * A * E) / det;  // eq. 1
+  const double num = 2.0 * (A * X * X + C * Y * Y + B * X * Y - 1.0);              // eq. 2
+  const double root = std::sqrt((A - C) * (A - C) + B * B);
+  const double s_plus = num / (A + C + root), s_minus = num / (A + C - root);  // squared semi-axes
+  if (!(s_plus > 0.0) || !(s_minus > 0.0) || !std::isfinite(s_plus) || !std::isfinite(s_minus)) return false;
+  const double l2 = std::max(s_plus, s_minus), sh2 = std::min(s_plus, s_minus);
+  e.centre = Eigen::Vector2d(X, Y);
+  e.major = 2.0 * std::sqrt(l2);
+  e.minor = 2.0 * std::sqrt(sh2);
+  // The long axis: the eigenvector of [[A, B/2], [B/2, C]] whose eigenvalue
+  // lambda gives the larger squared semi-axis (A X² + B X Y + C Y² - 1) / lambda.
+  Eigen::Matrix2d m;
+  m << A, 0.5 * B, 0.5 * B, C;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(m);
+  const double k = 0.5 * num;
+  const int major = (k / es.eigenvalues()[0] >= k / es.eigenvalues()[1]) ? 0 : 1;
+  const Eigen::Vector2d v = es.eigenvectors().col(major);
+  e.angle = std::remainder(std::atan2(v.y(), v.x()), std::numbers::pi);
+  return true;
+}
+
+RansacEllipseResult ransac_ellipse_2d(std::span<const Eigen::Vector2d> section, const RansacEllipseOptions& o,
+                                      std::uint64_t seed) {
+  check(o);
+  const std::size_t n = section.size();
+  if (n < 6) fail(fmt::format("{}: the stalk section holds {} points, an ellipse fit needs 6", kId, n));
+  // Centre and scale for conditioning.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& p : section) mean += p;
+  mean /= static_cast<double>(n);
+  double spread = 0.0;
+  for (const auto& p : section) spread += (p - mean).squaredNorm();
+  spread = std::sqrt(spread / static_cast<double>(n));
+  if (!(spread > 0.0) || !std::isfinite(spread))
+    fail(fmt::format("{}: the {} section points coincide or are not finite", kId, n));
+  std::vector<Eigen::Vector2d> pts(n);
+  for (std::size_t i = 0; i < n; ++i) pts[i] = (section[i] - mean) / spread;
+  const double limit = o.inlier_distance / spread;
+
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  Rng rng(seed);
+  for (std::size_t i = n - 1; i > 0; --i) std::swap(order[i], order[rng.below(i + 1)]);
+
+  RansacEllipseResult r;
+  r.section_points = n;
+  Ellipse2 best;
+  double best_conic[5] = {0, 0, 0, 0, 0};
+  bool found = false;
+  const std::size_t groups = std::min<std::size_t>(n / 6, static_cast<std::size_t>(o.max_fits));
+  for (std::size_t g = 0; g < groups; ++g) {
+    ++r.fits;
+    double q[5];
+    if (!fit_conic(pts, std::span<const std::size_t>(order.data() + 6 * g, 6), q)) continue;
+    Ellipse2 e;
+    if (!conic_ellipse(q, e)) continue;
+    const std::size_t in = count_inliers(pts, e, limit);
+    if (!found || in > r.inliers) {
+      found = true;
+      r.inliers = in;
+      best = e;
+      std::copy(q, q + 5, best_conic);
+    }
+  }
+  if (!found) fail(fmt::format("{}: none of the {} six-point fits of {} section points is an ellipse", kId, r.fits, n));
+  if (o.refine && r.inliers >= 6) {
+    std::vector<std::size_t> in;
+    for (std::size_t i = 0; i < n; ++i)
+      if (radial_distance(best, pts[i]) <= limit) in.push_back(i);
+    double q[5];
+    Ellipse2 e;
+    if (fit_conic(pts, in, q) && conic_ellipse(q, e)) {
+      best = e;
+      std::copy(q, q + 5, best_conic);
+      r.inliers = count_inliers(pts, e, limit);
+    }
+  }
+  std::copy(best_conic, best_conic + 5, r.conic);
+  r.ellipse = best;
+  r.ellipse.centre = mean + spread * best.centre;
+  r.ellipse.major = spread * best.major;
+  r.ellipse.minor = spread * best.minor;
+  return r;
+}
+
+RansacEllipseResult stem_ransac_ellipse(std::span<const Vec3> stem, const RansacEllipseOptions& o, std::uint64_t seed) {
+  check(o);
+  if (stem.empty()) fail(fmt::format("{}: no stem points", kId));
+  double base = std::numeric_limits<double>::infinity();
+  for (const auto& p : stem) base = std::min(base, p.z());
+  const double zc = base + o.section_height;
+  std::vector<Eigen::Vector2d> xy;
+  for (const auto& p : stem)
+    if (std::abs(p.z() - zc) <= o.section_half_thickness) xy.emplace_back(p.x(), p.y());
+  if (xy.size() < 6)
+    fail(fmt::format("{}: {} points within {} m of z = {:.4f} m ({} m above the lowest point), an ellipse fit needs 6",
+                     kId, xy.size(), o.section_half_thickness, zc, o.section_height));
+  RansacEllipseResult r = ransac_ellipse_2d(xy, o, seed);
+  r.section_z = zc;
+  return r;
+}
+
+namespace {
+
+const OptionBinder<RansacEllipseOptions>& binder() {
+  static const OptionBinder<RansacEllipseOptions> b = [] {
+    OptionBinder<RansacEllipseOptions> o;
+    o.option("section_height", &RansacEllipseOptions::section_height, 0.0, 10.0, "m",
+             "height of the stalk section above the stem's lowest point",
+             "ours: where the synthetic truth measures the stem axes (PlantSpec::stem_axes_height)");
+    o.option("section_half_thickness", &RansacEllipseOptions::section_half_thickness, 1e-5, 1.0, "m",
+             "half the thickness of the stalk section", "ours");
+    o.option("inlier_distance", &RansacEllipseOptions::inlier_distance, 1e-9, 1.0, "m",
+             "a point this close to the ellipse is a standard point",
+             "ours: corn-kinect's 'set threshold' is not printed; about the Kinect's noise at 1 m");
+    o.option("max_fits", &RansacEllipseOptions::max_fits, 1, 1e7, "count",
+             "most six-point groups (the paper: all n / 6)", "ours: caps the O(n²) pass");
+    o.option("refine", &RansacEllipseOptions::refine, 0, 1, "",
+             "refit the conic to the standard points of the best group", "ours (the paper keeps the six-point fit)");
+    return o;
+  }();
+  return b;
+}
+
+}  // namespace
+
+void register_stem_ransac_ellipse(Registry& registry) {
+  Method m;
+  m.id = kId;
+  m.level = Level::Plant;
+  m.traits = {Trait::StemMajorAxis, Trait::StemMinorAxis};
+  m.citation = {"corn-kinect", "Ellipse fitting of corn stalk; eq. 1-2"};
+  m.summary = "least-squares conics on disjoint six-point groups of the stalk section; the one with most points "
+              "within a distance gives the axes (eq. 2)";
+  m.options = binder().specs();
+  m.measure = [](const Sample& sample, const MethodCall& call) {
+    const auto o = binder().apply(kId, call.settings);
+    if ((sample.frame.up - Vec3::UnitZ()).norm() > 1e-9)
+      fail(fmt::format("{}: needs the stalk along z (z up); the sample's up is ({}, {}, {})", kId, sample.frame.up.x(),
+                       sample.frame.up.y(), sample.frame.up.z()));
+    const auto it = sample.parts.find(kPartStem);
+    const bool has_stem = it != sample.parts.end() && !it->second.empty();
+    const PointCloud& cloud = has_stem ? it->second : sample.cloud;
+    const RansacEllipseResult r = stem_ransac_ellipse(cloud.points, o, call.seed);
+    Measurement out;
+    out.values[Trait::StemMajorAxis] = r.ellipse.major;
+    out.values[Trait::StemMinorAxis] = r.ellipse.minor;
+    out.notes.push_back(fmt::format("{}: section at z = {:.4f} m, {} points, {} of them within {} m of the best of {} "
+                                    "fits",
+                                    has_stem ? "stem part" : "whole cloud", r.section_z, r.section_points, r.inliers,
+                                    o.inlier_distance, r.fits));
+    return out;
+  };
+  registry.add(std::move(m));
+}
+
+}  // namespace tb
