@@ -148,9 +148,8 @@ PlantOutput run_plant(const Pipeline& p, const PlantUnit& unit, const PipelineOp
         continue;
       }
       // The reference for organ matching: the cloud that entered the first
-      // segmentation stage that produced leaf parts.
-      std::optional<PointCloud> before;
-      if (!reference && stage.id.rfind("seg.", 0) == 0) before = sample->cloud;
+      // segmentation stage (scored only when leaf parts come out in the end).
+      if (!reference && stage.id.rfind("seg.", 0) == 0) reference = sample->cloud;
       StageCall call;
       call.settings = merged(step.settings, o.settings, stage.id);
       call.seed = derive_seed(o.seed, pid, fmt::format("{}:{}", i, stage.id));
@@ -207,9 +206,6 @@ PlantOutput run_plant(const Pipeline& p, const PlantUnit& unit, const PipelineOp
         rec.error = e.what();
       }
       rec.seconds = seconds_since(t0);
-      if (before && rec.ok &&
-          std::any_of(sample->parts.begin(), sample->parts.end(), [](const auto& kv) { return is_leaf_part(kv.first); }))
-        reference = std::move(before);
       const bool ok = rec.ok;
       const std::string error = rec.error;
       out.stages.push_back(std::move(rec));
@@ -241,7 +237,9 @@ PlantOutput run_plant(const Pipeline& p, const PlantUnit& unit, const PipelineOp
   if (p.level == Level::Leaf) return out;
 
   // Segmentation score and matched leaves.
-  if (reference && reference->has_labels()) {
+  const bool has_leaf_parts =
+      std::any_of(sample->parts.begin(), sample->parts.end(), [](const auto& kv) { return is_leaf_part(kv.first); });
+  if (reference && reference->has_labels() && has_leaf_parts) {
     std::set<int> true_leaves;
     for (const auto* l : unit.leaves) true_leaves.insert(*l->label);
     try {

@@ -47,6 +47,78 @@ const std::vector<Pipeline>& builtin_pipelines() {
                    "key points stay those the operator picked on the raw leaf"};
       v.push_back(std::move(p));
     }
+    {
+      Pipeline p;
+      p.name = "mvs-ornamentals";
+      p.citation = {"mvs-ornamentals", "II-D to II-G, III-B, III-C"};
+      p.summary = "multi-view-stereo cloud of a potted plant: box, colour and radius filters, stem removal by "
+                  "difference of normals, overlap removal by curvature, region growing into leaves; then length, "
+                  "width, inclination and area per leaf";
+      p.steps = {
+          {"filter.box", {{"x_min", "-0.25"}, {"x_max", "0.25"}, {"y_min", "-0.25"}, {"y_max", "0.25"},
+                          {"z_min", "0.172"}, {"z_max", "0.672"}}, false, false},
+          {"filter.colour", {}, false, false},
+          {"filter.radius_outlier", {}, false, false},
+          {"seg.stem_don", {}, false, false},
+          {"seg.overlap_curvature", {}, false, false},
+          {"seg.region_growing", {}, false, false},
+      };
+      p.measures = {{"lw.pca_box", {}}, {"angle.pca_normal", {}}, {"area.facet_delaunay", {}},
+                    {"area.projection_2d", {}}, {"area.gpt_mesh", {}}};
+      p.choices = {"the paper's 0.5 m cube sits on the pot's rim (z from 0.172 m, 2 mm above our pots' rim) and is "
+                   "centred on the stem (ours: the paper does not say where its cube is)",
+                   "the DoN threshold default is the stage's; experiments set 0.03 (Maranta) or 0.09 (Dieffenbachia)"};
+      v.push_back(std::move(p));
+    }
+    {
+      Pipeline p;
+      p.name = "corn-tof";
+      p.citation = {"corn-tof", "2.1-2.4, 3.1-3.4"};
+      p.summary = "72 SR4000 views on a turntable: per-view statistical filter, rotation by the acquisition angle, "
+                  "ICP, merged statistical filter, slice / ellipse stem, leaf cutting, MLS per leaf; then stem axes "
+                  "and height, leaf length, area and angle";
+      p.steps = {
+          {"filter.statistical_outlier", {{"k", "10"}, {"alpha", "10"}}, true, false},
+          {"reg.turntable", {}, false, true},
+          {"reg.icp", {}, false, true},
+          {"filter.box", {{"x_min", "-0.4"}, {"x_max", "0.4"}, {"y_min", "-0.4"}, {"y_max", "0.4"},
+                          {"z_min", "0.172"}, {"z_max", "2"}}, false, false},
+          {"filter.statistical_outlier", {{"k", "30"}, {"alpha", "0.05"}}, false, false},
+          {"seg.corn_leaf_cut", {}, false, false},
+          {"smooth.mls", {{"radius", "0.05"}}, false, false, true},
+      };
+      p.measures = {{"stem.slice_ellipse", {}}, {"height.stem", {}},     {"lw.boundary_polygon", {}},
+                    {"area.boundary_polygon", {}}, {"angle.ransac_plane", {}}, {"angle.skeleton", {}}};
+      p.choices = {"the plant is cut from the pot by a box above the pot's rim (corn-tof's frame has its origin at "
+                   "the pot's top, p0; the paper does not say how the pot was removed): in our corn-tof-v3 scenes the "
+                   "rim stands 3 cm above the soil, so the stem's hidden lowest 3 cm are lost with it",
+                   "the box also drops the backdrop 0.4 m from the axis, as the synthetic merged scans are cropped"};
+      v.push_back(std::move(p));
+    }
+    {
+      Pipeline p;
+      p.name = "corn-kinect";
+      p.citation = {"corn-kinect", "Materials and Methods (1)-(3)"};
+      p.summary = "10 Kinect v2 views on a turntable: registration (rig poses, then ICP), direct (box) and "
+                  "statistical filters, bounding-box simplification at 0.0078, region growing into leaves; then "
+                  "plant height, stalk axes, leaf area and perimeter";
+      p.steps = {
+          {"reg.turntable", {}, false, true},
+          {"reg.icp", {}, false, true},
+          {"filter.box", {{"x_min", "-0.4"}, {"x_max", "0.4"}, {"y_min", "-0.4"}, {"y_max", "0.4"},
+                          {"z_min", "0.252"}, {"z_max", "3"}}, false, false},
+          {"filter.statistical_outlier", {}, false, false},
+          {"filter.voxel", {{"spacing", "0.0078"}}, false, false},
+          {"seg.region_growing", {}, false, false},
+      };
+      p.measures = {{"height.extent", {}}, {"stem.ransac_ellipse", {}}, {"area.gpt_mesh", {}},
+                    {"perimeter.boundary_edges", {}}};
+      p.choices = {"registration by the rig's poses replaces the paper's manual four-point coarse registration",
+                   "the direct filter is a box above the pot's rim (0.25 m in our corn-kinect scenes) within 0.4 m "
+                   "of the axis; the statistical filter's k and alpha are not printed: the stage's defaults",
+                   "the filters run on the merged cloud: per view they would need each view's own frame"};
+      v.push_back(std::move(p));
+    }
     return v;
   }();
   return pipelines;
