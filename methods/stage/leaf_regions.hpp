@@ -31,7 +31,11 @@
 //       the 0.3 must be on a normalised scale. We divide by the maximum 1/3,
 //       as III-B does for the DoN (normalized = true, the default; removed
 //       where s > 0.1); normalized = false compares s itself (removes only
-//       near-isotropic neighbourhoods).
+//       near-isotropic neighbourhoods). The reading fits the paper's
+//       interval: on the contact line, exactly, a fold of one leaf (two
+//       half-planes at 90 deg) has s = 0.085 (normalised 0.26, kept), a leaf
+//       resting on another at 90 deg (T) 0.132 (0.40, removed), two crossing
+//       leaves (X) 0.25 (0.75, removed).
 //   the k neighbours include the point itself (PCL's k search).
 //   region growing parameters (neither paper prints them): normals and
 //       curvature from the same k = 20 PCA as the overlap test; growth over

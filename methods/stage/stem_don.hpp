@@ -34,7 +34,10 @@
 //       random samples and our synthetic Maranta (maranta-mvs) keeps 0.5 %
 //       of its points after the DoN at 0.03 (the paper: 19.4 %), every
 //       cluster then falls under 200 points and nothing is left; with this
-//       reading it keeps 13.5 %.
+//       reading it keeps 3.8 %, and the canopy after fill-back 17 % of the
+//       leaf points (the paper: 97.4 %); at 0.09 (Dieffenbachia's) 99 %
+//       (tests/methods/stage_stem_don_test.cpp). The synthetic MVS noise
+//       (0.5 mm at ~1 mm spacing) is what the 0.03 does not survive.
 //   normals: PCA over every point within r (itself included, strict <),
 //       as PCL's NormalEstimation with a search radius; a point with fewer
 //       than 3 points within r1 or r2 has no normal and counts as a stem

@@ -319,6 +319,28 @@ TEST(StageRegionGrowing, TwoTouchingLeavesGiveTwoLeaves) {
   }
 }
 
+TEST(StageRegionGrowing, AssignRadiusZeroDropsOverlapAsThePaper) {
+  const PointCloud c = touching_leaves(8, 60.0);
+  Sample s;
+  s.cloud = c;
+  const auto& reg = builtin_stages();
+  (void)apply_stage(reg.get("seg.overlap_curvature"), s, {});
+  const std::size_t overlap = s.parts.at(kPartOverlap).size(), kept = s.cloud.size();
+  StageCall call;
+  call.settings["assign_radius"] = "0";
+  const StageReport r = apply_stage(reg.get("seg.region_growing"), s, call);
+  EXPECT_EQ(s.cloud.size(), kept);  // the overlap-free canopy
+  ASSERT_TRUE(s.parts.count(kPartOverlap));
+  EXPECT_EQ(s.parts.at(kPartOverlap).size(), overlap);
+  std::size_t in_leaves = 0;
+  for (const auto& [name, part] : s.parts)
+    if (is_leaf_part(name)) in_leaves += part.size();
+  const std::size_t unsegmented = s.parts.count(kPartUnsegmented) ? s.parts.at(kPartUnsegmented).size() : 0;
+  EXPECT_EQ(in_leaves + unsegmented, kept);
+  EXPECT_DOUBLE_EQ(r.values.at("assigned_points"), 0.0);
+  EXPECT_DOUBLE_EQ(r.values.at("leaves"), 2.0);
+}
+
 TEST(StageRegionGrowing, OursAgreesWithPcl) {
   const PointCloud c = touching_leaves(6, 40.0);
   const OverlapCurvatureResult ov = remove_overlap_curvature(c.points);

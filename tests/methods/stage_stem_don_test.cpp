@@ -265,28 +265,59 @@ TEST(StageStemDon, StageSetsPartsWithLabels) {
 
 TEST(StageStemDon, SyntheticMarantaScoredByLabel) {
   const PointCloud& plant = tb::test::maranta_plant();
-  const StemDonResult r = remove_stems_don(plant.points);
-  const Score stem = score(plant.labels, r.stem, is_stem_label);
-  const Score leaf = score(plant.labels, r.leaf, organ::is_leaf);
   std::size_t stem_true = 0;
   for (int l : plant.labels) stem_true += is_stem_label(l);
-  std::printf("maranta-mvs: %zu points (%zu stem/petiole), spacing %.5f m; DoN leaf %zu; stem precision %.3f recall "
-              "%.3f; leaf precision %.3f recall %.3f\n",
-              plant.size(), stem_true, r.spacing, r.don_leaf, stem.precision, stem.recall, leaf.precision,
-              leaf.recall);
-  EXPECT_GT(leaf.recall, 0.0);
+  for (const double threshold : {0.03, 0.09}) {
+    StemDonOptions o;
+    o.threshold = threshold;
+    const StemDonResult r = remove_stems_don(plant.points, o);
+    const Score stem = score(plant.labels, r.stem, is_stem_label);
+    const Score leaf = score(plant.labels, r.leaf, organ::is_leaf);
+    std::printf("maranta-mvs, threshold %.2f: %zu points (%zu stem/petiole), spacing %.5f m; DoN leaf %zu (%.3f); stem "
+                "precision %.3f recall %.3f; leaf precision %.3f recall %.3f\n",
+                threshold, plant.size(), stem_true, r.spacing, r.don_leaf,
+                static_cast<double>(r.don_leaf) / static_cast<double>(plant.size()), stem.precision, stem.recall,
+                leaf.precision, leaf.recall);
+    // Measured, threshold 0.03 (the paper's Maranta value): 3.8 % of the
+    // points flat after the DoN (the paper: 19.4 %), the canopy 17 % of the
+    // leaf points, all of them leaf; every stem point removed. At 0.09: stem
+    // precision 0.83, recall 0.96, leaf precision 0.997, recall 0.99.
+    EXPECT_GT(leaf.precision, 0.99) << threshold;
+    EXPECT_GT(stem.recall, 0.9) << threshold;
+    EXPECT_GT(leaf.recall, threshold < 0.05 ? 0.1 : 0.95) << threshold;
+    if (threshold > 0.05) {
+      EXPECT_GT(stem.precision, 0.7);
+    }
+  }
 }
 
 TEST(StageStemDon, RealMaizeScoredByLabel) {
   const auto& scans = tb::test::real_maize();
   if (scans.empty()) GTEST_SKIP() << "maize-polycam-leafarea not found under " << tb::test::data_root();
-  for (const auto& [name, c] : scans) {
-    const StemDonResult r = remove_stems_don(c.points);
-    const Score stem = score(c.labels, r.stem, [](int l) { return l == 1; });
-    const Score leaf = score(c.labels, r.leaf, [](int l) { return l >= 2; });
-    std::printf("%s: %zu points, spacing %.5f m; stem precision %.3f recall %.3f; leaf precision %.3f recall %.3f\n",
-                name.c_str(), c.size(), r.spacing, stem.precision, stem.recall, leaf.precision, leaf.recall);
-  }
+  for (const auto& [name, c] : scans)
+    for (const double threshold : {0.03, 0.09}) {
+      StemDonOptions o;
+      o.threshold = threshold;
+      const StemDonResult r = remove_stems_don(c.points, o);
+      const Score stem = score(c.labels, r.stem, [](int l) { return l == 1; });
+      const Score leaf = score(c.labels, r.leaf, [](int l) { return l >= 2; });
+      std::printf("%s, threshold %.2f: %zu points, spacing %.5f m; stem precision %.3f recall %.3f; leaf precision "
+                  "%.3f recall %.3f\n",
+                  name.c_str(), threshold, c.size(), r.spacing, stem.precision, stem.recall, leaf.precision,
+                  leaf.recall);
+      // Measured: at 0.03 no leaf-candidate cluster reaches 200 points on
+      // these sparse clouds (spacing 4-5 mm): everything is stem. At 0.09
+      // the canopy is leaf at precision 0.91-0.96 and holds 55-66 % of the
+      // leaf points; the stem part holds 47-74 % of the stem at precision
+      // 0.12-0.18 (most of it is leaf).
+      if (threshold < 0.05) {
+        EXPECT_TRUE(r.leaf.empty()) << name;
+      } else {
+        EXPECT_GT(leaf.precision, 0.9) << name;
+        EXPECT_GT(leaf.recall, 0.5) << name;
+        EXPECT_GT(stem.recall, 0.4) << name;
+      }
+    }
 }
 
 TEST(StageStemDonSweep, DISABLED_Print) {
