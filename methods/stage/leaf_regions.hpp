@@ -44,7 +44,13 @@
 //       k = 20 normals by several degrees (PCL's tutorial 3 deg fragments
 //       leaves), and a flat noisy leaf has s ~ 0.02-0.05 while the points on
 //       a crease between two leaves exceed it; min_region 100 points (a
-//       leaf of the papers' plants has thousands).
+//       leaf of the papers' plants has thousands). Measured on two touching
+//       leaves (40-90 deg) every setting of 10/30 neighbours, 3/5/10 deg and
+//       seed curvature 0.01/0.02/0.05 gives the two leaves at IoU >= 0.97;
+//       on the synthetic Maranta chain (DoN 0.09) only seed curvature 0.05
+//       grows leaves at all (MVS noise), and 10 deg with 30 neighbours finds
+//       19 of 23 against 9 at 5 deg (DISABLED_ sweep in
+//       tests/methods/stage_leaf_regions_test.cpp).
 //   assigning back: the papers drop the overlap points (III-C). We give each
 //       overlap point, and each point of a dropped small region, to the
 //       region of its nearest region point when that is within
