@@ -40,7 +40,11 @@
 //     relative for coordinates of 0.5 m and spacings of 1 mm) of the threshold
 //     can fall the other way; otherwise the kept set is PCL's exactly
 //     (tested). per_view = 1 filters every view's cloud instead (corn-tof
-//     filters each view before merging). Removed -> parts["outliers"].
+//     filters each view before merging; the views' removed points are
+//     dropped and counted in the report: they are in camera frames). On
+//     simulated SR4000 scans the per-view pass removes 0.12 % (paper 0.2 %)
+//     and the merged pass 11 % (paper 18 %), keeping 93-94 % of the plant
+//     and removing 99 % of the flying pixels. Removed -> parts["outliers"].
 //
 // filter.radius_outlier (mvs-ornamentals II-D, ref. 45; eggplant-lw 2.1,
 //     ref. 43: PCL's RadiusOutlierRemoval). Keeps a point when at least

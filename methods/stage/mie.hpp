@@ -23,7 +23,11 @@
 //      separation towards the other layer (mid - mu of its own layer, mid =
 //      (mu_1 + mu_2) / 2): the layers meet at their mid-surface and each
 //      keeps its own relief (noise is MLS's job, 2.4.1's next step).
-// Iterations stop after `iterations` or when no point moved.
+// Iterations stop after `iterations` or when no point moved. A clean double
+// layer collapses in the first iteration (each point moves by its layer's
+// half separation); later ones act where the first move was partial (a
+// layer's end, a curved sheet) and the loop ends at the first iteration that
+// moves nothing, so IterationTimes = 6 is a cap, not a cost.
 //
 // Why these thresholds (ours): the best two-means split of one Gaussian
 // layer has D = 2.65, of a uniform slab (a curved sheet's offsets within a

@@ -53,8 +53,9 @@ TEST(StageMie, DoubleLayerFourMillimetresApartBecomesOneAtTheMiddle) {
     (i < 8000 ? lower_mean : upper_mean) += r.points[i].z() / 8000.0;
     // Only along the local normal (z here, to PCA accuracy; away from the
     // square's edges, where half a ball tilts the PCA plane more).
-    if (std::max(std::abs(pts[i].x()), std::abs(pts[i].y())) < 0.02)
+    if (std::max(std::abs(pts[i].x()), std::abs(pts[i].y())) < 0.02) {
       EXPECT_LT((r.points[i] - pts[i]).head<2>().norm(), 1e-4);
+    }
   }
   std::printf("[ double layer 4 mm ] |z - mid| median %.3g mm, 99 %% %.3g mm; layer means %.4f, %.4f mm; %zu moved, "
               "%d iterations\n",
