@@ -331,39 +331,50 @@ VoxelResult voxel_filter(const PointCloud& cloud, double spacing) {
   const std::size_t n = cloud.size();
   const double inv = 1.0 / spacing;  // PCL multiplies by the inverse leaf size
   constexpr double kLimit = 1.0e18;
-  // Integer voxel coordinates, then one 64-bit key per point ordered as PCL
-  // orders its voxels (z slowest, then y, then x), relative to the lowest
-  // voxel: a sort of (key, index) pairs, a total order, so the result does
-  // not depend on the sort's stability. Two passes over the points (the
-  // lowest and highest voxel, then the keys) instead of storing the
-  // coordinates.
-  const auto voxel = [&](std::size_t i) {
-    const Vec3 c = (cloud.points[i] * inv).array().floor().matrix();
-    if (!(c.cwiseAbs().maxCoeff() < kLimit))
-      fail(fmt::format("{}: spacing {} m is too small for point {} at ({}, {}, {}): voxel index overflows", kVoxelId,
-                       spacing, i, cloud.points[i].x(), cloud.points[i].y(), cloud.points[i].z()));
-    return std::array<std::int64_t, 3>{static_cast<std::int64_t>(c.x()), static_cast<std::int64_t>(c.y()),
-                                       static_cast<std::int64_t>(c.z())};
-  };
-  std::array<std::int64_t, 3> lo = voxel(0), hi = lo;
-  for (std::size_t i = 1; i < n; ++i) {
-    const auto c = voxel(i);
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], c[a]), hi[a] = std::max(hi[a], c[a]);
-  }
-  const double span = static_cast<double>(hi[0] - lo[0] + 1) * static_cast<double>(hi[1] - lo[1] + 1) *
-                      static_cast<double>(hi[2] - lo[2] + 1);
+  // One integer key per point ordered as PCL orders its voxels (z slowest,
+  // then y, then x), relative to the lowest voxel, sorted with the point's
+  // index: a total order, so the result does not depend on the sort. The
+  // lowest and highest voxel come from the bounding box (floor is
+  // monotonic), so each point is floored once. When the voxel box holds
+  // fewer than 2^32 voxels (PCL's own limit is 2^31), key and index pack
+  // into one 64-bit word and the sort compares integers.
+  Vec3 bmin = cloud.points[0], bmax = bmin;
+  for (const auto& p : cloud.points) bmin = bmin.cwiseMin(p), bmax = bmax.cwiseMax(p);
+  const Vec3 vmin = (bmin * inv).array().floor().matrix(), vmax = (bmax * inv).array().floor().matrix();
+  if (!(vmin.cwiseAbs().maxCoeff() < kLimit && vmax.cwiseAbs().maxCoeff() < kLimit))
+    fail(fmt::format("{}: spacing {} m is too small for the cloud's extent ({} to {} m): voxel index overflows",
+                     kVoxelId, spacing, bmin.minCoeff(), bmax.maxCoeff()));
+  std::array<std::int64_t, 3> lo{}, extent{};
+  for (int a = 0; a < 3; ++a)
+    lo[a] = static_cast<std::int64_t>(vmin[a]), extent[a] = static_cast<std::int64_t>(vmax[a]) - lo[a] + 1;
+  const double span = static_cast<double>(extent[0]) * static_cast<double>(extent[1]) * static_cast<double>(extent[2]);
   if (!(span < 1.8e19))
     fail(fmt::format("{}: spacing {} m is too small for the cloud's extent: {:.3g} voxels in its box", kVoxelId,
                      spacing, span));
-  const auto nx = static_cast<std::uint64_t>(hi[0] - lo[0] + 1), ny = static_cast<std::uint64_t>(hi[1] - lo[1] + 1);
+  const auto nx = static_cast<std::uint64_t>(extent[0]), ny = static_cast<std::uint64_t>(extent[1]);
+  const auto key_of = [&](std::size_t i) {
+    // floor by truncation (|x / spacing| < 1e18 here): std::floor is a libm
+    // call per coordinate at -O2 without SSE4.1. Clamped: rounding cannot
+    // put a point outside the box's voxels, but be sure.
+    const auto at = [&](int a) {
+      const double t = cloud.points[i][a] * inv;
+      auto f = static_cast<std::int64_t>(t);
+      f -= static_cast<double>(f) > t;
+      return static_cast<std::uint64_t>(std::clamp<std::int64_t>(f - lo[a], 0, extent[a] - 1));
+    };
+    return (at(2) * ny + at(1)) * nx + at(0);
+  };
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto c = voxel(i);
-    const auto x = static_cast<std::uint64_t>(c[0] - lo[0]), y = static_cast<std::uint64_t>(c[1] - lo[1]),
-               z = static_cast<std::uint64_t>(c[2] - lo[2]);
-    keys[i] = {(z * ny + y) * nx + x, static_cast<std::uint32_t>(i)};
+  if (span < 4294967296.0) {
+    std::vector<std::uint64_t> packed(n);
+    for (std::size_t i = 0; i < n; ++i) packed[i] = key_of(i) << 32 | static_cast<std::uint64_t>(i);
+    std::sort(packed.begin(), packed.end());
+    for (std::size_t k = 0; k < n; ++k)
+      keys[k] = {packed[k] >> 32, static_cast<std::uint32_t>(packed[k] & 0xffffffffu)};
+  } else {
+    for (std::size_t i = 0; i < n; ++i) keys[i] = {key_of(i), static_cast<std::uint32_t>(i)};
+    std::sort(keys.begin(), keys.end());
   }
-  std::sort(keys.begin(), keys.end());
   VoxelResult r;
   r.voxel_of.assign(n, 0);
   std::vector<std::size_t> starts;
