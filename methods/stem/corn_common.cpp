@@ -52,13 +52,24 @@ double ellipse_intersection_area(const Ellipse2& a, const Ellipse2& b, int grid)
   ellipse_box(b, blo, bhi);
   const Eigen::Vector2d lo = alo.cwiseMax(blo), hi = ahi.cwiseMin(bhi);
   if (!(lo.x() < hi.x()) || !(lo.y() < hi.y())) return 0.0;
+  if (!(a.major > 0.0 && a.minor > 0.0 && b.major > 0.0 && b.minor > 0.0)) return 0.0;
+  // Each ellipse as the quadratic form q(p) = (p - c)^T M (p - c) <= 1.
+  const auto form = [](const Ellipse2& e) {
+    const double c = std::cos(e.angle), s = std::sin(e.angle);
+    const double ia = 4.0 / (e.major * e.major), ib = 4.0 / (e.minor * e.minor);
+    return Eigen::Vector3d(ia * c * c + ib * s * s, (ia - ib) * c * s, ia * s * s + ib * c * c);
+  };
+  const Eigen::Vector3d ma = form(a), mb = form(b);
   const double dx = (hi.x() - lo.x()) / grid, dy = (hi.y() - lo.y()) / grid;
   std::size_t inside = 0;
-  for (int i = 0; i < grid; ++i)
+  for (int i = 0; i < grid; ++i) {
+    const double x = lo.x() + (i + 0.5) * dx, ua = x - a.centre.x(), ub = x - b.centre.x();
     for (int j = 0; j < grid; ++j) {
-      const Eigen::Vector2d p(lo.x() + (i + 0.5) * dx, lo.y() + (j + 0.5) * dy);
-      if (a.contains(p) && b.contains(p)) ++inside;
+      const double y = lo.y() + (j + 0.5) * dy, va = y - a.centre.y(), vb = y - b.centre.y();
+      inside += (ma[0] * ua * ua + 2 * ma[1] * ua * va + ma[2] * va * va <= 1.0) &&
+                (mb[0] * ub * ub + 2 * mb[1] * ub * vb + mb[2] * vb * vb <= 1.0);
     }
+  }
   return static_cast<double>(inside) * dx * dy;
 }
 

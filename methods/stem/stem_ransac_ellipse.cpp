@@ -42,20 +42,27 @@ bool fit_conic(std::span<const Eigen::Vector2d> pts, std::span<const std::size_t
   return true;
 }
 
-// Distance from p to the ellipse along the ray from its centre (ours, see header).
-double radial_distance(const Ellipse2& e, const Eigen::Vector2d& p) {
-  const Eigen::Vector2d d = p - e.centre;
-  const double c = std::cos(e.angle), s = std::sin(e.angle);
-  const double u = c * d.x() + s * d.y(), v = -s * d.x() + c * d.y();
-  const double a = 0.5 * e.major, b = 0.5 * e.minor;
-  const double k = std::sqrt(u * u / (a * a) + v * v / (b * b));
-  if (k == 0.0) return b;  // the centre: at least the short semi-axis away
-  return d.norm() * std::abs(1.0 - 1.0 / k);
-}
+// Distance from p to the ellipse along the ray from its centre (ours, see
+// header), with the ellipse's frame computed once.
+struct RadialDistance {
+  explicit RadialDistance(const Ellipse2& e)
+      : centre(e.centre), c(std::cos(e.angle)), s(std::sin(e.angle)), ia2(4.0 / (e.major * e.major)),
+        ib2(4.0 / (e.minor * e.minor)), b(0.5 * e.minor) {}
+  double operator()(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d d = p - centre;
+    const double u = c * d.x() + s * d.y(), v = -s * d.x() + c * d.y();
+    const double k = std::sqrt(u * u * ia2 + v * v * ib2);
+    if (k == 0.0) return b;  // the centre: at least the short semi-axis away
+    return d.norm() * std::abs(1.0 - 1.0 / k);
+  }
+  Eigen::Vector2d centre;
+  double c, s, ia2, ib2, b;
+};
 
 std::size_t count_inliers(std::span<const Eigen::Vector2d> pts, const Ellipse2& e, double limit) {
+  const RadialDistance dist(e);
   std::size_t n = 0;
-  for (const auto& p : pts) n += radial_distance(e, p) <= limit;
+  for (const auto& p : pts) n += dist(p) <= limit;
   return n;
 }
 
@@ -132,8 +139,9 @@ RansacEllipseResult ransac_ellipse_2d(std::span<const Eigen::Vector2d> section, 
   if (!found) fail(fmt::format("{}: none of the {} six-point fits of {} section points is an ellipse", kId, r.fits, n));
   if (o.refine && r.inliers >= 6) {
     std::vector<std::size_t> in;
+    const RadialDistance dist(best);
     for (std::size_t i = 0; i < n; ++i)
-      if (radial_distance(best, pts[i]) <= limit) in.push_back(i);
+      if (dist(pts[i]) <= limit) in.push_back(i);
     double q[5];
     Ellipse2 e;
     if (fit_conic(pts, in, q) && conic_ellipse(q, e)) {
