@@ -180,8 +180,8 @@ TEST(StemSliceEllipse, SyntheticCornTofPlants) {
       if (ratio > 0.0) worst = std::max({worst, std::abs(em), std::abs(en)});
     }
   }
-  // Measured (seed 1): the paper's rule +84 % to +346 % on every plant; with
-  // the ratio 2, plants 2 (+12 %, +11 %) and ... within 15 / 20 %, the others
+  // Measured (seed 1): the paper's rule +74 % to +346 % on every plant; with
+  // the ratio 2, plant 2 (+12 %, +11 %) within 15 / 20 %, the others
   // still linked to leaf crossings: the clean ideal scan's stem rings are 1-2
   // px wide after closing and fall below t_c = 250 px in many slices, which
   // breaks the stem's column of linked ellipses (real ToF noise thickens
@@ -189,4 +189,29 @@ TEST(StemSliceEllipse, SyntheticCornTofPlants) {
   std::printf("[slice_ellipse] corn-tof-v3 ideal, bottom_area_ratio 2: %d of 5 within 15 / 20 %%, worst %.1f %%\n",
               good, 100 * worst);
   EXPECT_GE(good, 1);
+}
+
+// The paper's sensor: SR4000 turntable scans of corn-tof-v3 (plant points
+// by their true labels). The pot rim hides the stem's base, so the lowest
+// linked ellipses sit higher; ToF noise widens the contours. Measured
+// (seed 1): the paper's rule +20 to +137 % (major), +65 to +226 % (minor);
+// bottom_area_ratio 2: +11 to +30 % (major), +65 to +110 % (minor: the
+// noise, several mm, is a large share of a 4-8 mm axis). The paper itself
+// reports 7.9 % and 15.2 % on its five real plants.
+TEST(StemSliceEllipse, SyntheticCornTofSr4000Scans) {
+  for (int index = 0; index < 3; ++index) {
+    const auto& p = tb::test::corn_plant("corn-tof-v3", index, SensorKind::Sr4000, 1e6);
+    const double tm = p.sample.model.truth.at(Trait::StemMajorAxis), tn = p.sample.model.truth.at(Trait::StemMinorAxis);
+    for (double ratio : {0.0, 2.0}) {
+      SliceEllipseOptions o;
+      o.bottom_area_ratio = ratio;
+      const SliceEllipseStem r = stem_slice_ellipse(p.plant.points, o);
+      std::printf("[slice_ellipse] %s SR4000 ratio %.0f: major %.2f mm (true %.2f, %+.1f %%), minor %.2f mm (true "
+                  "%.2f, %+.1f %%), linkage %zu\n",
+                  p.sample.id.c_str(), ratio, 1e3 * r.e3.major, 1e3 * tm, 100 * (r.e3.major - tm) / tm,
+                  1e3 * r.e3.minor, 1e3 * tn, 100 * (r.e3.minor - tn) / tn, r.linkage.size());
+      EXPECT_GT(r.e3.major, 0.8 * tm) << p.sample.id;
+      EXPECT_GT(r.e3.minor, 0.8 * tn) << p.sample.id;
+    }
+  }
 }
