@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/parse.hpp"
 #include "datasets/read.hpp"
+#include "datasets/views.hpp"
 
 namespace tb {
 namespace {
@@ -21,7 +22,7 @@ namespace fs = std::filesystem;
 const std::set<std::string>& known_columns() {
   static const std::set<std::string> cols{"sample_id", "path",   "level",  "unit",
                                           "label",     "label_column", "species", "sensor", "group",
-                                          "up",        "true_mesh", "keypoint_base", "keypoint_tip",
+                                          "up",        "true_mesh", "views", "keypoint_base", "keypoint_tip",
                                           "keypoint_width_left", "keypoint_width_right"};
   return cols;
 }
@@ -104,15 +105,21 @@ Sample read_sample(const fs::path& path, const ReadOptions& options, std::string
 
 Sample SampleSource::load() const {
   if (loader) return loader();
-  ReadOptions opts;
-  opts.unit = meta.source_unit;
-  opts.label_column = label_column;
-  Sample read = read_sample(path, opts, meta.id, meta.level);
   Sample s = meta;
-  s.cloud = std::move(read.cloud);
-  s.mesh = std::move(read.mesh);
-  s.source_path = read.source_path;
-  if (label) keep_label(s, *label);
+  if (!path.empty()) {
+    ReadOptions opts;
+    opts.unit = meta.source_unit;
+    opts.label_column = label_column;
+    Sample read = read_sample(path, opts, meta.id, meta.level);
+    s.cloud = std::move(read.cloud);
+    s.mesh = std::move(read.mesh);
+    s.source_path = read.source_path;
+    if (label) keep_label(s, *label);
+  }
+  if (!views.empty()) {
+    s.views = read_views(views);
+    if (path.empty()) s.source_path = views.string();
+  }
   return s;
 }
 
@@ -153,9 +160,10 @@ Dataset read_dataset(const fs::path& dir) {
     m.id = get("sample_id");
     if (m.id.empty()) ctx.bad("sample_id", m.id, "empty sample id");
     if (!ids.insert(m.id).second) ctx.bad("sample_id", m.id, "duplicate sample id");
-    const std::string rel = get("path");
-    if (rel.empty()) ctx.bad("path", rel, "empty path");
-    src.path = fs::path(rel).is_absolute() ? fs::path(rel) : dir / rel;
+    const std::string rel = get("path"), views = get("views");
+    if (!views.empty()) src.views = fs::path(views).is_absolute() ? fs::path(views) : dir / views;
+    if (rel.empty() && views.empty()) ctx.bad("path", rel, "empty path (and no views)");
+    if (!rel.empty()) src.path = fs::path(rel).is_absolute() ? fs::path(rel) : dir / rel;
     const std::string level = get("level"), unit = get("unit");
     if (level != "leaf" && level != "plant") ctx.bad("level", level, "expected leaf or plant");
     m.level = parse_level(level);
@@ -164,7 +172,10 @@ Dataset read_dataset(const fs::path& dir) {
     } catch (const Error&) {
       ctx.bad("unit", unit, "expected m, cm or mm");
     }
-    if (auto l = get("label"); !l.empty()) src.label = parse_label(ctx, "label", l);
+    if (auto l = get("label"); !l.empty()) {
+      if (rel.empty()) ctx.bad("label", l, "a label selects points of `path`, which is empty");
+      src.label = parse_label(ctx, "label", l);
+    }
     if (auto c = get("label_column"); !c.empty()) {
       src.label_column = parse_label(ctx, "label_column", c);
       if (*src.label_column < 0) ctx.bad("label_column", c, "columns count from 0");
@@ -195,7 +206,7 @@ Dataset read_dataset(const fs::path& dir) {
       if (v < 0.0) ctx.bad(std::string(trait_id(trait)), text, "truth values are non-negative");
       m.truth[trait] = v;
     }
-    m.source_path = src.path.string();
+    m.source_path = src.path.empty() ? src.views.string() : src.path.string();
     ds.samples.push_back(std::move(src));
   }
   return ds;
@@ -218,15 +229,17 @@ Dataset dataset_from_samples(std::string name, std::vector<Sample> samples) {
 
 void write_manifest(const fs::path& dir, const std::vector<ManifestEntry>& entries) {
   std::set<Trait> traits;
-  bool meshes = false;
+  bool meshes = false, views = false;
   for (const auto& e : entries) {
     for (const auto& [t, v] : e.sample->truth) traits.insert(t);
     meshes = meshes || !e.true_mesh.empty();
+    views = views || !e.views.empty();
   }
   std::string out =
       "sample_id,path,level,unit,label,species,sensor,group,up,keypoint_base,keypoint_tip,"
       "keypoint_width_left,keypoint_width_right";
   if (meshes) out += ",true_mesh";
+  if (views) out += ",views";
   for (auto t : traits) out += fmt::format(",{}", trait_id(t));
   out += '\n';
   const auto opt = [](const std::optional<Vec3>& v) { return v ? vec3_text(*v) : std::string(); };
@@ -238,6 +251,7 @@ void write_manifest(const fs::path& dir, const std::vector<ManifestEntry>& entri
                        opt(s.key_points.base), opt(s.key_points.tip), opt(s.key_points.width_left),
                        opt(s.key_points.width_right));
     if (meshes) out += "," + csv_field(e.true_mesh);
+    if (views) out += "," + csv_field(e.views);
     for (auto t : traits) {
       auto it = s.truth.find(t);
       out += it == s.truth.end() ? std::string(",") : fmt::format(",{:.17g}", it->second);

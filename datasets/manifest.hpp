@@ -10,7 +10,10 @@
 // points `keypoint_base`, `keypoint_tip`, `keypoint_width_left`,
 // `keypoint_width_right` ("x y z" in metres), `true_mesh` (the exact
 // surface a synthetic sample was scanned from, for checking the truth; never
-// given to methods). A column named twice is refused.
+// given to methods), `views` (a views directory, datasets/views.hpp: the
+// raw views a registration stage merges; the loaded Sample's `views` are
+// read from it, and `path` may then be empty: the cloud is what the
+// registration makes). A column named twice is refused.
 // Other columns are ignored and listed in Dataset::ignored_columns.
 #pragma once
 
@@ -33,9 +36,11 @@ struct SampleSource {
   std::optional<int> label;               // select points with this label
   std::optional<int> label_column;        // text files: where the labels are
   std::filesystem::path true_mesh;        // synthetic samples: their true mesh; empty: none
+  std::filesystem::path views;            // views directory (datasets/views.hpp); empty: none
   std::function<Sample()> loader;         // set for in-memory (built-in) samples
   // The full sample: reads `path` (with meta.source_unit) and selects
-  // `label`, or calls `loader`. Throws tb::Error naming the file.
+  // `label`, and reads `views` when set, or calls `loader`. Throws
+  // tb::Error naming the file.
   [[nodiscard]] Sample load() const;
 };
 
@@ -77,6 +82,7 @@ struct ManifestEntry {
   LengthUnit unit = LengthUnit::Metre;
   std::optional<int> label;
   std::string true_mesh;         // the sample's true mesh, relative to the folder; empty: none
+  std::string views;             // the sample's views directory (datasets/views.hpp), relative to the folder; empty: none
 };
 void write_manifest(const std::filesystem::path& dir, const std::vector<ManifestEntry>& entries);
 

@@ -7,6 +7,7 @@
 //   traitbench synth --preset NAME [--count N] [--seed S] --out DIR [--sensor kinect_v2|sr4000|mvs|ideal]
 //                    [--write-meshes] [--write-views] [--jobs N] [--plant-cloud scene|organs]
 //   traitbench render --preset NAME [--sample K] [--seed S] [--sensor ...] --out FILE.png
+//   traitbench register --views DIR --out CLOUD.ply [--axis] [--icp] [--picture FILE.png] [--set STAGE.KEY=VALUE ...]
 //   traitbench experiment FILE.yaml --out DIR [--jobs N]
 //   traitbench compare BASELINE CURRENT [--relative R] [--absolute A]   (exit 1 on a regression)
 //   traitbench audit [DIR] [--json] [--strict]
@@ -28,6 +29,7 @@
 #include "harness/compare.hpp"
 #include "harness/experiment.hpp"
 #include "harness/merge.hpp"
+#include "harness/register_cli.hpp"
 #include "harness/metrics.hpp"
 #include "harness/outputs.hpp"
 #include "harness/render.hpp"
@@ -284,6 +286,16 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--sensor", render_sensor, "kinect_v2 | sr4000 | mvs | ideal (default: the paper's)");
   render_cmd->add_option("--out", render_out, "PNG file to write")->required();
 
+  auto* register_cmd = app.add_subcommand("register", "merge a views directory into one registered cloud (reg.* stages)");
+  RegisterOptions rego;
+  std::vector<std::string> register_sets;
+  register_cmd->add_option("--views", rego.views, "views directory (poses.csv or views.csv)")->required();
+  register_cmd->add_option("--out", rego.out, "registered cloud, PLY")->required();
+  register_cmd->add_option("--picture", rego.picture, "also a PNG picture of it");
+  register_cmd->add_flag("--axis", rego.estimate_axis, "estimate the turntable axis from the views (reg.turntable_axis)");
+  register_cmd->add_flag("--icp", rego.icp, "refine the poses by ICP (reg.icp)");
+  register_cmd->add_option("--set", register_sets, "STAGE.KEY=VALUE, e.g. reg.icp.max_correspondence=0.03");
+
   auto* experiment_cmd = app.add_subcommand("experiment", "run an experiment file: synthesise, run, compare with the paper, sweep");
   std::string experiment_file, experiment_out;
   int experiment_jobs = 0;
@@ -339,6 +351,11 @@ int main(int argc, char** argv) {
       const auto sample = make_sample(find_preset(render_preset), render_index - 1, parse_seed(render_seed, "--seed"), opts);
       write_file_atomic(render_out, render_sample_png(sample));
       fmt::print("wrote {} ({}, {} points)\n", render_out, sample.id, sample.scan.size());
+      return 0;
+    }
+    if (register_cmd->parsed()) {
+      for (const auto& s : register_sets) add_register_setting(rego, s);
+      fmt::print("{}", register_views(rego).text);
       return 0;
     }
     if (experiment_cmd->parsed()) {

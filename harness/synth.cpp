@@ -22,6 +22,7 @@ struct Row {
   std::string path;
   std::optional<int> label;
   std::string true_mesh;
+  std::string views;  // plant rows with --write-views: views/<id>
 };
 
 struct Written {
@@ -103,7 +104,8 @@ Written write_sample(const Preset& preset, int index, const SynthOptions& o) {
                 fmt::format("traitbench synth preset {} sample {} seed {} sensor {}: plant organs only", preset.name,
                             index + 1, o.seed, sensor_name(s.sensor)));
     }
-    Row plant{meta(s.id, Level::Plant), plant_path, std::nullopt, {}};
+    Row plant{meta(s.id, Level::Plant), plant_path, std::nullopt, {}, {}};
+    if (o.write_views && !s.views.empty()) plant.views = fmt::format("views/{}", s.id);
     for (Trait t : plant_row_traits())
       if (auto v = s.model.truth.find(t); v != s.model.truth.end()) plant.meta.truth[t] = v->second;
     if (o.write_meshes) {
@@ -119,7 +121,8 @@ Written write_sample(const Preset& preset, int index, const SynthOptions& o) {
       ++w.unseen;
       continue;
     }
-    Row row{meta(preset.plants ? fmt::format("{}_leaf_{:02d}", s.id, i + 1) : s.id, Level::Leaf), scan_path, label, {}};
+    Row row{meta(preset.plants ? fmt::format("{}_leaf_{:02d}", s.id, i + 1) : s.id, Level::Leaf), scan_path, label, {},
+            {}};
     for (Trait t : leaf_row_traits())
       if (auto v = leaf.truth.find(t); v != leaf.truth.end()) row.meta.truth[t] = v->second;
     // Key points as eggplant-lw's operator picked them: points of the scan
@@ -185,7 +188,7 @@ SynthSummary synthesize(const SynthOptions& o) {
     summary.points += w.points;
     for (const auto& r : w.rows) {
       (r.meta.level == Level::Plant ? summary.plant_rows : summary.leaf_rows) += 1;
-      entries.push_back({&r.meta, r.path, LengthUnit::Metre, r.label, r.true_mesh});
+      entries.push_back({&r.meta, r.path, LengthUnit::Metre, r.label, r.true_mesh, r.views});
     }
   }
   write_manifest(o.out, entries);
