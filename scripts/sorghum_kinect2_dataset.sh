@@ -32,11 +32,13 @@ src=$(cd "$root/real/sorghum-kinect2-depth" && pwd) || {
   echo "sorghum_kinect2_dataset: no real/sorghum-kinect2-depth under $root" >&2; exit 1; }
 STEP=${STEP:--32.17}
 FX=365 FY=365 CX=256 CY=212
-# The turntable axis estimated by reg.turntable_axis from a first guess
-# (the floor plane's normal through the centre of the turntable disc's
-# circle fit, 6 cm above the floor), results/sorghum-kinect2/README.md.
-AXIS_POINT=${AXIS_POINT:-"-0.0655 0.5819 1.1883"}
-AXIS_DIR=${AXIS_DIR:-"-0.0041 -0.9384 -0.3454"}
+# The turntable axis as reg.turntable_axis estimated it (traitbench register
+# --axis) from a first guess: the floor plane's normal (RANSAC plane of
+# frame 0, -0.0041 -0.9384 -0.3454) through the centre of a circle fitted to
+# the turntable disc's top 6 cm above the floor (-0.0655 0.5819 1.1883);
+# results/sorghum-kinect2/README.md. AXIS_POINT and AXIS_DIR override.
+AXIS_POINT=${AXIS_POINT:-"-0.0737 0.5857 1.1793"}
+AXIS_DIR=${AXIS_DIR:-"-0.0132 -0.9247 -0.3806"}
 read -r ax ay az <<< "$AXIS_POINT"
 read -r dx dy dz <<< "$AXIS_DIR"
 mkdir -p "$out"
