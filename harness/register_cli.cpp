@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/parse.hpp"
 #include "datasets/views.hpp"
 #include "datasets/write.hpp"
 #include "harness/plots.hpp"
@@ -79,7 +80,11 @@ RegisterSummary register_views(const RegisterOptions& o) {
   const auto& icp_set = o.settings.count("reg.icp") ? o.settings.at("reg.icp") : Settings{};
   const auto number = [&](const char* key, double fallback) {
     const auto it = icp_set.find(key);
-    return it == icp_set.end() ? fallback : std::stod(it->second);
+    if (it == icp_set.end()) return fallback;
+    double v = 0.0;
+    if (!parse_double(trim(it->second), v) || !std::isfinite(v))
+      fail_usage(fmt::format("register: --set reg.icp.{}={}: not a finite number", key, it->second));
+    return v;
   };
   region.radius = number("icp_radius", region.radius);
   region.z_min = number("icp_z_min", region.z_min);
