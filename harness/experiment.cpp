@@ -1,5 +1,6 @@
 #include "harness/experiment.hpp"
 #include "harness/pipeline.hpp"
+#include "methods/stage.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -373,11 +374,16 @@ ExperimentSpec read_experiment(const fs::path& path) {
   e.write_views = get<bool>(root, "write_views", path, false);
   e.bootstrap = get<int>(root, "bootstrap", path, 2000);
   e.settings = get<std::map<std::string, std::map<std::string, std::string>>>(root, "settings", path, {});
-  for (const auto& [id, kv] : e.settings) {
+  // Settings address methods, and with a pipeline its stages too.
+  const auto options_of = [&](const std::string& id, const std::string& key) -> const std::vector<OptionSpec>& {
+    if (!e.pipeline.empty())
+      if (const Stage* st = builtin_stages().find(id)) return st->options;
     const Method* m = builtin_registry().find(id);
-    if (!m) bad(path, "settings." + id, "unknown method id");
-    validate_settings(id, m->options, Settings(kv.begin(), kv.end()));
-  }
+    if (!m) bad(path, key, e.pipeline.empty() ? "unknown method id" : "unknown method or stage id");
+    return m->options;
+  };
+  for (const auto& [id, kv] : e.settings)
+    validate_settings(id, options_of(id, "settings." + id), Settings(kv.begin(), kv.end()));
   if (const auto pub = root["published"]) {
     std::vector<YAML::Node> nodes;
     if (pub.IsSequence())
@@ -457,11 +463,8 @@ ExperimentSpec read_experiment(const fs::path& path) {
       s.method = get<std::string>(n, "method", path, "");
       s.option = get<std::string>(n, "option", path, "");
       s.settings = get<std::map<std::string, std::map<std::string, std::string>>>(n, "settings", path, {});
-      for (const auto& [id, kv] : s.settings) {
-        const Method* m = builtin_registry().find(id);
-        if (!m) bad(path, "sweeps." + s.name + ".settings." + id, "unknown method id");
-        validate_settings(id, m->options, Settings(kv.begin(), kv.end()));
-      }
+      for (const auto& [id, kv] : s.settings)
+        validate_settings(id, options_of(id, "sweeps." + s.name + ".settings." + id), Settings(kv.begin(), kv.end()));
       if (s.name.empty()) bad(path, "sweeps.name", "required");
       const std::string key = "sweeps." + s.name;
       if (s.parameter != "noise_mm" && s.parameter != "density_per_mm2" && s.parameter != "keep_fraction" &&
@@ -471,10 +474,31 @@ ExperimentSpec read_experiment(const fs::path& path) {
       if (!find_metric(s.metric)) bad(path, key + ".metric", "unknown metric '" + s.metric + "'");
       if (s.parameter == "option") {
         if (s.method.empty() || s.option.empty()) bad(path, key, "an option sweep needs method and option");
-        if (!e.pipeline.empty())
-          bad(path, key, "option sweeps run methods on the main data; a pipeline experiment sweeps noise or density");
         if (s.sensor || n["noise_mm"] || n["density_per_mm2"] || n["keep_fraction"] || n["count"])
           bad(path, key, "an option sweep runs on the main data: no sensor, noise_mm, density_per_mm2, keep_fraction or count");
+        if (!e.pipeline.empty()) {
+          // A stage or a method of the pipeline, by exact id.
+          const Pipeline& pl = find_pipeline(e.pipeline);
+          const std::vector<OptionSpec>* specs = nullptr;
+          for (const auto& st : pl.steps)
+            if (st.stage == s.method) specs = &builtin_stages().get(st.stage).options;
+          for (const auto& m : pl.measures)
+            if (m.method == s.method) specs = &builtin_registry().get(m.method).options;
+          if (!specs) bad(path, key + ".method", fmt::format("'{}' is neither a stage nor a method of pipeline {}", s.method, e.pipeline));
+          if (std::none_of(specs->begin(), specs->end(), [&](const OptionSpec& o) { return o.key == s.option; }))
+            bad(path, key + ".option", fmt::format("{} has no option '{}'", s.method, s.option));
+          for (double v : s.values) {
+            Settings one;
+            one[s.option] = fmt::format("{}", v);
+            try {
+              validate_settings(s.method, *specs, one);
+            } catch (const Error& err) {
+              bad(path, key + ".values", err.what());
+            }
+          }
+          e.sweeps.push_back(std::move(s));
+          continue;
+        }
         const auto methods = builtin_registry().match(s.method);
         for (const Method* m : methods) {
           const bool has = std::any_of(m->options.begin(), m->options.end(),
@@ -531,7 +555,43 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
     std::string csv = fmt::format("{},method,trait,n,{}\n", xname, sw.metric);
     // (method, trait) -> points of the sweep.
     std::map<std::pair<std::string, Trait>, PlotSeries> curves;
+    std::string seg_rows;  // pipelines: leaves found per value
     for (double value : sw.values) {
+      if (sw.parameter == "option" && !e.pipeline.empty()) {
+        // The whole pipeline again on the main data, one stage's or method's
+        // option at this value.
+        const Dataset ds = read_dataset(out / "data");
+        PipelineOptions po;
+        po.seed = e.seed;
+        po.jobs = ctx.jobs;
+        for (const auto& [id, kv] : e.settings) po.settings[id] = Settings(kv.begin(), kv.end());
+        for (const auto& [id, kv] : sw.settings)
+          for (const auto& [k, v] : kv) po.settings[id][k] = v;
+        po.settings[sw.method][sw.option] = fmt::format("{}", value);
+        const PipelineResult pr = run_pipeline(find_pipeline(e.pipeline), ds, po);
+        std::size_t found = 0, truth = 0, predicted = 0, stopped = 0;
+        for (const auto& pl : pr.plants) {
+          stopped += !pl.ok;
+          if (pl.segmentation) {
+            found += pl.segmentation->leaves_found;
+            truth += pl.segmentation->leaves_true;
+            predicted += pl.segmentation->leaves_predicted;
+          }
+        }
+        seg_rows += fmt::format("| {} | {}/{} | {} | {} |\n", value, found, truth, predicted, stopped);
+        BootstrapOptions bo;
+        bo.resamples = 0;
+        bo.seed = e.seed;
+        for (const auto& s : summarize(pr.run, bo)) {
+          const double m = s.agreement.at(sw.metric).value;
+          csv += fmt::format("{},{},{},{},{}\n", value, s.method, trait_id(s.trait), s.agreement.n, m);
+          auto& curve = curves[{s.method, s.trait}];
+          curve.name = s.method;
+          curve.x.push_back(value);
+          curve.y.push_back(m);
+        }
+        continue;
+      }
       if (sw.parameter == "option") {
         // The main data again, the method(s) with this option value.
         const Dataset ds = read_dataset(out / "data");
@@ -593,6 +653,10 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
       md += fmt::format("The main data, the other options as in the main run{}; the data: "
                         "[sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",
                         with, sw.name, sw.name);
+      if (!seg_rows.empty())
+        md += fmt::format("\nThe whole pipeline per value. Leaves found of leaves true (all plants):\n\n| {} | leaves "
+                          "found / true | predicted | plants stopped |\n| ---: | ---: | ---: | ---: |\n{}",
+                          sw.option, seg_rows);
     } else {
       md += fmt::format("\n## Sweep: {} against {}\n\n", sw.metric, sw.parameter);
       md += fmt::format("Sensor {}, {} samples per value; the data: [sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",

@@ -21,3 +21,5 @@ published:
     column: published_mean_error_pct
     group: "sample_{sample}"
     methods: {leaf_length: lw.pca_box, leaf_width: lw.pca_box}
+sweeps:
+  - {name: don_threshold, parameter: option, method: seg.stem_don, option: threshold, values: [0.03, 0.06, 0.09, 0.12, 0.18], metric: mape}
