@@ -119,6 +119,22 @@ const std::vector<Pipeline>& builtin_pipelines() {
                    "the filters run on the merged cloud: per view they would need each view's own frame"};
       v.push_back(std::move(p));
     }
+    {
+      Pipeline p;
+      p.name = "mvs-ornamentals-segmentation";
+      p.citation = {"mvs-ornamentals", "II-E, II-F, III-B, III-C"};
+      p.summary = "mvs-ornamentals' leaf segmentation alone, for clouds that are already the plant (labelled real "
+                  "scans without colours): stem removal by difference of normals, overlap removal, region growing; "
+                  "then leaf area, length and width per leaf";
+      p.steps = {
+          {"seg.stem_don", {}, false, false},
+          {"seg.overlap_curvature", {}, false, false},
+          {"seg.region_growing", {}, false, false},
+      };
+      p.measures = {{"area.gpt_mesh", {}}, {"area.projection_2d", {}}, {"area.facet_delaunay", {}}, {"lw.pca_box", {}}};
+      p.choices = {"the II-D filters are left out: the input is the plant already (no colours to filter by)"};
+      v.push_back(std::move(p));
+    }
     return v;
   }();
   return pipelines;
