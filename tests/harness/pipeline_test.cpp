@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <string>
 
 #include "core/error.hpp"
@@ -265,4 +266,74 @@ TEST(Pipelines, OverridesMustNameAStageOrMethodOfThePipeline) {
   o.settings.clear();
   o.settings["seg.pot_cone"]["shrink"] = "7";
   EXPECT_THROW((void)run_pipeline(heights_pipeline(), ds, o), Error);
+}
+
+namespace {
+
+// A labelled plant file: two flat rectangular leaves (6 x 4 cm and 5 x 3 cm,
+// 2 mm grid) at different heights and a thin vertical stem 3 cm away from
+// both, with leaf rows carrying each leaf's exact area.
+const fs::path& two_leaf_dataset() {
+  static const fs::path dir = [] {
+    const auto d = tb::test::process_scratch().folder("pipeline_two_leaves");
+    PointCloud c;
+    const auto add = [&](double x, double y, double z, int label) {
+      c.points.emplace_back(x, y, z);
+      c.labels.push_back(label);
+    };
+    for (int i = 0; i <= 30; ++i)
+      for (int j = 0; j <= 20; ++j) add(-0.08 + 0.002 * i, -0.02 + 0.002 * j, 0.30, L1);
+    for (int i = 0; i <= 25; ++i)
+      for (int j = 0; j <= 15; ++j) add(0.03 + 0.002 * i, 0.0 + 0.002 * j, 0.40, L2);
+    for (int k = 0; k <= 100; ++k)
+      for (int a = 0; a < 12; ++a)
+        add(0.0 + 0.004 * std::cos(a * 0.5236), -0.06 + 0.004 * std::sin(a * 0.5236), 0.2 + 0.0025 * k, organ::stem);
+    write_ply(d / "plant.ply", c);
+    std::ofstream(d / "manifest.csv") << "sample_id,path,level,unit,label,leaf_area\n"
+                                         "p_leaf_1,plant.ply,leaf,m,"
+                                      << L1 << ",0.0024\np_leaf_2,plant.ply,leaf,m," << L2 << ",0.0015\n";
+    return d;
+  }();
+  return dir;
+}
+
+}  // namespace
+
+TEST(Pipelines, SegmentedLeavesAreMatchedAndMeasuredAgainstTheirRows) {
+  Pipeline p;
+  p.name = "test-regions";
+  p.citation = {"mvs-ornamentals", "II-F"};
+  p.summary = "test";
+  p.steps = {{"seg.region_growing", {}, false, false}};
+  p.measures = {{"area.projection_2d", {}}, {"lw.pca_box", {}}};
+  const auto r = run_pipeline(p, read_dataset(two_leaf_dataset()), PipelineOptions{});
+  ASSERT_EQ(r.plants.size(), 1u);  // the file of the two leaf rows is one plant
+  ASSERT_TRUE(r.plants[0].ok) << r.plants[0].error;
+  EXPECT_EQ(r.plants[0].plant_id, "plant");
+  ASSERT_TRUE(r.plants[0].segmentation.has_value());
+  const auto& g = *r.plants[0].segmentation;
+  EXPECT_EQ(g.leaves_true, 2u);
+  EXPECT_EQ(g.leaves_found, 2u);
+  EXPECT_DOUBLE_EQ(g.leaf_precision, 1.0);
+  // Matched leaves carry their rows' ids and truth; pca_box has no truth here.
+  std::map<std::string, double> area;
+  for (const auto& row : r.run.rows)
+    if (row.method == "area.projection_2d") {
+      ASSERT_TRUE(row.ok) << row.error;
+      ASSERT_TRUE(row.truth.has_value()) << row.sample_id;
+      area[row.sample_id] = *row.estimate;
+    }
+  ASSERT_EQ(area.size(), 2u);
+  // The outline of a 2 mm grid covers the rectangle to within a row of cells.
+  EXPECT_NEAR(area.at("p_leaf_1"), 0.0024, 0.0003);
+  EXPECT_NEAR(area.at("p_leaf_2"), 0.0015, 0.0002);
+  EXPECT_NE(matches_csv(r).find("plant,leaf_00"), std::string::npos);
+  // Leaf methods see the plant's stem and cloud as context parts.
+  Pipeline per_leaf = p;
+  per_leaf.steps.push_back({"smooth.mls", {{"radius", "0.006"}}, false, false, true});
+  const auto r2 = run_pipeline(per_leaf, read_dataset(two_leaf_dataset()), PipelineOptions{});
+  ASSERT_EQ(r2.stages.size(), 2u);
+  EXPECT_TRUE(r2.stages[1].ok) << r2.stages[1].error;
+  EXPECT_NE(r2.stages[1].report.notes.back().find("each of"), std::string::npos);
+  EXPECT_EQ(r2.plants[0].segmentation->leaves_found, 2u);  // flat leaves stay flat: labels kept, matches kept
 }
