@@ -208,7 +208,8 @@ std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, c
     const std::string gcol = p.group.empty() ? "" : fmt::format(" {} |", group);
     const std::string published = cell(table, row, p.column);
     if (!s) {
-      md += fmt::format("| `{}` | {} |{} {} | not run | | | | | |\n", id, trait, gcol, published);
+      md += fmt::format("| `{}` | {} |{} {} | no rows (not run, or no leaf matched) | | | | | |\n", id, trait, gcol,
+                        published);
       continue;
     }
     shown_groups.insert(group);
@@ -343,7 +344,8 @@ ExperimentSpec read_experiment(const fs::path& path) {
   static const std::set<std::string> known{"name",      "description", "preset",    "count", "seed",
                                            "sensor",    "methods",     "bootstrap", "published",
                                            "fits",      "sweeps",      "plant_cloud", "settings",
-                                           "pipeline",  "write_views"};
+                                           "pipeline",  "write_views", "pose_rotation_error_deg",
+                                           "pose_translation_error"};
   for (const auto& kv : root)
     if (!known.count(kv.first.as<std::string>())) bad(path, kv.first.as<std::string>(), "unknown key");
   ExperimentSpec e;
@@ -372,6 +374,12 @@ ExperimentSpec read_experiment(const fs::path& path) {
     }
   }
   e.write_views = get<bool>(root, "write_views", path, false);
+  e.pose_rotation_error_deg = get<double>(root, "pose_rotation_error_deg", path, 0.0);
+  e.pose_translation_error = get<double>(root, "pose_translation_error", path, 0.0);
+  if (!(e.pose_rotation_error_deg >= 0 && e.pose_rotation_error_deg <= 10))
+    bad(path, "pose_rotation_error_deg", fmt::format("{} (expected 0-10)", e.pose_rotation_error_deg));
+  if (!(e.pose_translation_error >= 0 && e.pose_translation_error <= 0.1))
+    bad(path, "pose_translation_error", fmt::format("{} (expected 0-0.1 m)", e.pose_translation_error));
   e.bootstrap = get<int>(root, "bootstrap", path, 2000);
   e.settings = get<std::map<std::string, std::map<std::string, std::string>>>(root, "settings", path, {});
   // Settings address methods, and with a pipeline its stages too.
@@ -528,6 +536,8 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
   base.sensor = e.sensor;
   base.plant_cloud = parse_plant_cloud(e.plant_cloud);
   base.write_views = e.write_views;
+  base.pose_rotation_error_deg = e.pose_rotation_error_deg;
+  base.pose_translation_error = e.pose_translation_error;
   const auto main = synth_and_run(e, out, base, ctx, fmt::format("{}: {}", e.name, e.preset));
 
   std::string md = fmt::format("# Experiment {}\n\n{}\n\n", e.name, e.description);

@@ -21,6 +21,8 @@
 //   pipeline: corn-tof           # instead of methods: a named pipeline on the raw scans
 //                                # (run --pipeline); settings then address its stages too
 //   write_views: true            # synthesise the raw views too (registration pipelines)
+//   pose_rotation_error_deg: 0.5 # errors of the rig's reported view poses (registration)
+//   pose_translation_error: 0.002   # m
 //   settings:                    # option overrides per method id, as run --set ID:key=value
 //     area.facet_delaunay: {facet_radius: 0.060}
 //   bootstrap: 2000
@@ -109,6 +111,7 @@ struct ExperimentSpec {
   std::string methods = "*";
   std::string pipeline;  // empty: methods
   bool write_views = false;
+  double pose_rotation_error_deg = 0.0, pose_translation_error = 0.0;
   std::map<std::string, std::map<std::string, std::string>> settings;  // method id -> key -> value
   int bootstrap = 2000;
   std::string plant_cloud = "scene";

@@ -101,6 +101,25 @@ void add_rows(std::vector<ResultRow>& rows, const Sample& meta, const Method& m,
   }
 }
 
+// Per-view and per-leaf steps: counts add up over the pieces, other values
+// (means, thresholds, residuals) are averaged.
+bool is_count(const std::string& key) {
+  return key.find("points") != std::string::npos || key == "views" || key == "leaves" || key == "removed" ||
+         key == "kept";
+}
+
+void accumulate(StageReport& into, const StageReport& piece, std::map<std::string, int>& n) {
+  for (const auto& [k, x] : piece.values) {
+    into.values[k] += x;
+    ++n[k];
+  }
+}
+
+void finish_means(StageReport& r, const std::map<std::string, int>& n) {
+  for (auto& [k, x] : r.values)
+    if (!is_count(k)) x /= std::max(1, n.at(k));
+}
+
 std::string num(double v) { return std::isfinite(v) ? fmt::format("{:.6g}", v) : ""; }
 
 std::string csv_text(const std::string& s) {
@@ -155,6 +174,7 @@ PlantOutput run_plant(const Pipeline& p, const PlantUnit& unit, const PipelineOp
       call.seed = derive_seed(o.seed, pid, fmt::format("{}:{}", i, stage.id));
       const auto t0 = std::chrono::steady_clock::now();
       try {
+        std::map<std::string, int> pieces;
         if (step.per_view) {
           for (std::size_t v = 0; v < sample->views.size(); ++v) {
             Sample view;
@@ -166,8 +186,7 @@ PlantOutput run_plant(const Pipeline& p, const PlantUnit& unit, const PipelineOp
             StageCall vc = call;
             vc.seed = derive_seed(call.seed, std::to_string(v));
             try {
-              StageReport r = apply_stage(stage, view, vc);
-              for (const auto& [k, x] : r.values) rec.report.values[k] += x;
+              accumulate(rec.report, apply_stage(stage, view, vc), pieces);
             } catch (...) {
               sample->views[v].cloud = std::move(view.cloud);
               throw;
@@ -175,7 +194,10 @@ PlantOutput run_plant(const Pipeline& p, const PlantUnit& unit, const PipelineOp
             rec.points_out += view.cloud.size();
             sample->views[v].cloud = std::move(view.cloud);
           }
-          rec.report.notes.push_back(fmt::format("{}: applied to each of {} views", stage.id, sample->views.size()));
+          finish_means(rec.report, pieces);
+          rec.report.notes.push_back(fmt::format("{}: applied to each of {} views (counts summed, other values "
+                                                 "averaged)",
+                                                 stage.id, sample->views.size()));
         } else if (step.per_leaf) {
           std::size_t leaves = 0;
           for (auto& [name, part] : sample->parts) {
@@ -189,13 +211,15 @@ PlantOutput run_plant(const Pipeline& p, const PlantUnit& unit, const PipelineOp
             rec.points_in += leaf.cloud.size();
             StageCall lc = call;
             lc.seed = derive_seed(call.seed, name);
-            StageReport r = apply_stage(stage, leaf, lc);
-            for (const auto& [k, x] : r.values) rec.report.values[k] += x;
+            accumulate(rec.report, apply_stage(stage, leaf, lc), pieces);
             rec.points_out += leaf.cloud.size();
             part = std::move(leaf.cloud);
             ++leaves;
           }
-          rec.report.notes.push_back(fmt::format("{}: applied to each of {} leaves", stage.id, leaves));
+          finish_means(rec.report, pieces);
+          rec.report.notes.push_back(fmt::format("{}: applied to each of {} leaves (counts summed, other values "
+                                                 "averaged)",
+                                                 stage.id, leaves));
         } else {
           rec.points_in = sample->cloud.size();
           rec.report = apply_stage(stage, *sample, call);

@@ -105,7 +105,7 @@ const std::vector<Pipeline>& builtin_pipelines() {
       p.steps = {
           {"reg.turntable", {}, false, true},
           {"reg.icp", {}, false, true},
-          {"filter.box", {{"x_min", "-0.4"}, {"x_max", "0.4"}, {"y_min", "-0.4"}, {"y_max", "0.4"},
+          {"filter.box", {{"x_min", "-0.95"}, {"x_max", "0.95"}, {"y_min", "-0.95"}, {"y_max", "0.95"},
                           {"z_min", "0.252"}, {"z_max", "3"}}, false, false},
           {"filter.statistical_outlier", {}, false, false},
           {"filter.voxel", {{"spacing", "0.0078"}}, false, false},
@@ -114,8 +114,9 @@ const std::vector<Pipeline>& builtin_pipelines() {
       p.measures = {{"height.extent", {}}, {"stem.ransac_ellipse", {}}, {"area.gpt_mesh", {}},
                     {"perimeter.boundary_edges", {}}};
       p.choices = {"registration by the rig's poses replaces the paper's manual four-point coarse registration",
-                   "the direct filter is a box above the pot's rim (0.25 m in our corn-kinect scenes) within 0.4 m "
-                   "of the axis; the statistical filter's k and alpha are not printed: the stage's defaults",
+                   "the direct filter is a box above the pot's rim (0.25 m in our corn-kinect scenes) within 0.95 m "
+                   "of the axis (the wall stands 1 m behind); the statistical filter's k and alpha are not printed: "
+                   "the stage's defaults",
                    "the filters run on the merged cloud: per view they would need each view's own frame"};
       v.push_back(std::move(p));
     }

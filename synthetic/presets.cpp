@@ -93,11 +93,14 @@ Scene without_background(const Scene& s) {
   return out;
 }
 
-PointCloud crop_to_setup(const PointCloud& c) {
+// `radius`: 0.4 m, except for the tall corn-kinect maize, whose leaves reach
+// 0.85 m from the stalk: 0.95 m, still inside the wall 1 m behind the
+// table (plant.cpp, append_backdrop).
+PointCloud crop_to_setup(const PointCloud& c, double radius) {
   std::vector<std::size_t> keep;
   for (std::size_t i = 0; i < c.size(); ++i) {
     const auto& p = c.points[i];
-    if (p.x() * p.x() + p.y() * p.y() <= 0.16 && p.z() >= -0.01 && p.z() <= 2.0) keep.push_back(i);
+    if (p.x() * p.x() + p.y() * p.y() <= radius * radius && p.z() >= -0.01 && p.z() <= 2.0) keep.push_back(i);
   }
   return c.subset(keep);
 }
@@ -187,7 +190,7 @@ SyntheticSample make_sample(const Preset& preset, int index, std::uint64_t seed,
       t.pose_rotation_error_deg = options.pose_rotation_error_deg;
       t.pose_translation_error = options.pose_translation_error;
       auto scan = scan_turntable(s.model.scene, rig, t);
-      s.scan = crop_to_setup(scan.merged);
+      s.scan = crop_to_setup(scan.merged, name == "corn-kinect" ? 0.95 : 0.4);
       if (options.keep_views) s.views = std::move(scan.views);
       break;
     }
@@ -202,14 +205,14 @@ SyntheticSample make_sample(const Preset& preset, int index, std::uint64_t seed,
       m.target = Vec3(0, 0, 0.5 * top);
       m.distance = std::max(0.6, 1.5 * top);
       const RayCaster caster(s.model.scene);
-      s.scan = crop_to_setup(scan_mvs(caster, m));
+      s.scan = crop_to_setup(scan_mvs(caster, m), 0.4);
       break;
     }
     case SensorKind::Ideal: {
       IdealOptions o;
       o.seed = scan_seed;
       o.density = options.ideal_density;
-      s.scan = crop_to_setup(sample_ideal(without_background(s.model.scene), o));
+      s.scan = crop_to_setup(sample_ideal(without_background(s.model.scene), o), name == "corn-kinect" ? 0.95 : 0.4);
       break;
     }
   }

@@ -83,9 +83,13 @@ TurntableRig corn_kinect_rig() {
   r.camera = kinect_v2();
   r.views = 10;
   r.step_deg = 36.0;
-  r.aim_height = 0.4;
-  r.distance = 1.0;
-  r.tilt_down_deg = 20.0;
+  // corn-kinect: "as close to the corn as possible" while the plant is in
+  // view. At 1.4 m, level, aimed at 0.75 m, the 60 deg vertical field spans
+  // z = -0.06 to 1.56 m on the axis: the preset's 1.0-1.4 m maize whole
+  // (ours; at 1.0 m and 20 deg down the tops above ~0.97 m were cut off).
+  r.aim_height = 0.75;
+  r.distance = 1.4;
+  r.tilt_down_deg = 0.0;
   return r;
 }
 

@@ -13,6 +13,12 @@ count: 5
 seed: 1
 pipeline: corn-tof
 write_views: true
+# The rig's reported poses err by exactly 0.5 deg and 2 mm per view, in random
+# directions (ours: a
+# turntable's angle and a calibration's residual), so that ICP has work to do
+# (with exact poses it can only add error).
+pose_rotation_error_deg: 0.5
+pose_translation_error: 0.002
 published:
   - file: corn-tof_table3_summary.csv
     metric: r2
