@@ -64,6 +64,11 @@ std::string share_text(double v) { return std::isfinite(v) ? fmt::format("{:.3f}
 // the point precision / recall of leaf and stem (III-B).
 std::string segmentation_table(const PipelineResult& r) {
   std::string md;
+  // Leaf pipelines (and plant pipelines without a leaf segmentation) have
+  // nothing to match: no table unless a plant was scored or stopped.
+  if (std::none_of(r.plants.begin(), r.plants.end(),
+                   [](const PlantRecord& p) { return p.segmentation.has_value() || !p.ok; }))
+    return md;
   for (const auto& p : r.plants) {
     if (md.empty())
       md = "\n## Segmentation per plant (harness/organ_match.hpp rules)\n\n| plant | group | status | leaves found / "
