@@ -105,18 +105,20 @@ const std::vector<Pipeline>& builtin_pipelines() {
       p.steps = {
           {"reg.turntable", {}, false, true},
           {"reg.icp", {}, false, true},
-          {"filter.box", {{"x_min", "-0.95"}, {"x_max", "0.95"}, {"y_min", "-0.95"}, {"y_max", "0.95"},
+          {"filter.box", {{"x_min", "-0.7"}, {"x_max", "0.7"}, {"y_min", "-0.7"}, {"y_max", "0.7"},
                           {"z_min", "0.252"}, {"z_max", "3"}}, false, false},
-          {"filter.statistical_outlier", {}, false, false},
+          {"filter.statistical_outlier", {{"k", "30"}, {"alpha", "1"}}, false, false},
           {"filter.voxel", {{"spacing", "0.0078"}}, false, false},
           {"seg.region_growing", {}, false, false},
       };
       p.measures = {{"height.extent", {}}, {"stem.ransac_ellipse", {}}, {"area.gpt_mesh", {}},
                     {"perimeter.boundary_edges", {}}};
       p.choices = {"registration by the rig's poses replaces the paper's manual four-point coarse registration",
-                   "the direct filter is a box above the pot's rim (0.25 m in our corn-kinect scenes) within 0.95 m "
-                   "of the axis (the wall stands 1 m behind); the statistical filter's k and alpha are not printed: "
-                   "the stage's defaults",
+                   "the direct filter is a box above the pot's rim (0.25 m in our corn-kinect scenes), |x|, |y| <= "
+                   "0.7 m: its corners stay inside the lab wall 1 m from the axis, which the turntable frame turns "
+                   "into a ring; the statistical filter's k and alpha are not printed: k = 30, alpha = 1 (ours; with the "
+                   "stage's per-view defaults, k = 10, alpha = 10, the flying pixels between the leaves and the wall "
+                   "stayed and the extent read 40 cm high; with alpha = 1 it is within 3 % on three plants)",
                    "the filters run on the merged cloud: per view they would need each view's own frame"};
       v.push_back(std::move(p));
     }

@@ -15,7 +15,9 @@
 //   meshes/<id>_leaf_NN.ply   and each blade; manifest column true_mesh
 //   views/<id>/view_NN.ply    --write-views (depth-camera presets): each
 //   views/<id>/depth_NN.png   view's cloud in the camera frame, its 16-bit
-//   views/<id>/poses.csv      depth frame (mm), and true and reported poses
+//   views/<id>/poses.csv      depth frame (mm), and true and reported poses;
+//                             plant rows then name the folder in the
+//                             manifest column `views` (registration stages)
 // Samples run in parallel; the bytes depend only on (preset, count, seed,
 // options), not on --jobs or scheduling.
 #pragma once
