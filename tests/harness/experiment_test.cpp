@@ -97,7 +97,8 @@ TEST(Experiment, SmallExperimentEndToEnd) {
   const auto out = d.path() / "out";
   const std::string md = run_experiment(read_experiment(file), out, ctx);
   EXPECT_NE(md.find("| `lw.pca_box` | leaf_length | 0.95 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| `lw.not_ours` | leaf_width | 0.9 | not run |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `lw.not_ours` | leaf_width | 0.9 | no rows (not run, or no leaf matched) |"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("## Sweep: mape against noise_mm"), std::string::npos);
   for (const char* f : {"report.md", "run/summary.csv", "data/manifest.csv", "sweeps/noise/sweep.csv",
                         "sweeps/noise/leaf_length.png", "sweeps/noise/runs/noise_mm_1/run/results.csv"})
@@ -148,4 +149,47 @@ TEST(Experiment, OptionSweepGroupsAndFits) {
   EXPECT_TRUE(fs::exists(out / "sweeps/strips/leaf_area.png"));
   EXPECT_FALSE(fs::exists(out / "sweeps/strips/runs"));  // no new data for an option sweep
   EXPECT_NE(md.find("as in the main run, `lw.boundary_polygon` strip_width = 0.001"), std::string::npos) << md;
+}
+
+// A pipeline experiment: stage settings, a published table without a method
+// column (trait -> method), a dimensional metric in the table's unit, and an
+// option sweep of one of the pipeline's stages.
+TEST(Experiment, PipelineExperimentWithStageSweep) {
+  tb::test::TempDir d;
+  const auto tables = d.folder("tables");
+  std::ofstream(tables / "t.csv") << "trait,published_mape_pct,published_mae,mae_unit\nleaf_length,5.0,0.4,cm\n"
+                                      "leaf_size,9.0,1.0,cm\n";
+  const auto file = write(d, "p.yaml",
+                          "name: tinypipe\npreset: eggplant-kinect\ncount: 3\nseed: 2\npipeline: eggplant-lw\nbootstrap: 20\n"
+                          "settings: {filter.radius_outlier: {radius: 0.012}}\n"
+                          "published:\n  - {file: t.csv, metric: mape, column: published_mape_pct, methods: {leaf_length: lw.chord}}\n"
+                          "  - {file: t.csv, metric: mae, column: published_mae, unit_column: mae_unit,\n"
+                          "     methods: {leaf_length: lw.chord}}\n"
+                          "sweeps:\n  - {name: mls, parameter: option, method: smooth.mls, option: radius, values: [0.006, 0.012]}\n");
+  const ExperimentSpec spec = read_experiment(file);
+  EXPECT_EQ(spec.pipeline, "eggplant-lw");
+  ExperimentContext ctx;
+  ctx.paper_tables = tables;
+  const auto out = d.path() / "out";
+  const std::string md = run_experiment(spec, out, ctx);
+  EXPECT_NE(md.find("- pipeline: `eggplant-lw`"), std::string::npos) << md;
+  EXPECT_NE(md.find("- setting: `filter.radius_outlier` radius = 0.012"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `lw.chord` | leaf_length | 5.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| `lw.chord` | leaf_length | 0.4 cm |"), std::string::npos) << md;  // MAE shown in cm
+  EXPECT_EQ(md.find("leaf_size"), std::string::npos) << md;  // a trait without a method is not shown
+  EXPECT_NE(md.find("## Sweep: mape against option `radius` of `smooth.mls`"), std::string::npos) << md;
+  EXPECT_EQ(md.find("## Segmentation per plant"), std::string::npos);  // a leaf pipeline segments nothing
+  for (const char* f : {"run/stages.csv", "run/segmentation.csv", "sweeps/mls/sweep.csv"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  // Settings and sweeps must name a stage or method of the pipeline.
+  EXPECT_NE(message_of([&] {
+              (void)read_experiment(write(d, "q.yaml",
+                                          "name: q\npreset: eggplant-kinect\npipeline: eggplant-lw\nsweeps:\n"
+                                          "  - {name: s, parameter: option, method: seg.pot_cone, option: shrink, values: [0.5]}\n"));
+            }).find("neither a stage nor a method of pipeline eggplant-lw"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] {
+              (void)read_experiment(write(d, "r.yaml", "name: r\npreset: eggplant-kinect\npipeline: eggplant-lw\nmethods: 'lw.*'\n"));
+            }).find("a pipeline names its own methods"),
+            std::string::npos);
 }
