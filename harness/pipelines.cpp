@@ -17,6 +17,8 @@ const std::vector<Pipeline>& builtin_pipelines() {
                   "heights, total and projected leaf area, volume";
       p.steps = {
           {"reg.turntable", {}, false, true},
+          {"filter.box", {{"x_min", "-0.4"}, {"x_max", "0.4"}, {"y_min", "-0.4"}, {"y_max", "0.4"},
+                          {"z_min", "-0.01"}, {"z_max", "2"}}, false, false},
           {"filter.hsi_plant", {}, false, false},
           {"filter.mie", {}, false, false},
           {"smooth.mls", {{"radius", "0.01"}}, false, false},
@@ -26,6 +28,8 @@ const std::vector<Pipeline>& builtin_pipelines() {
                     {"area.mesh_total", {}},      {"area.projected_grid", {}},  {"volume.tetra_grid", {}}};
       p.choices = {
           "views merged with the rig's reported poses (the paper registers with markers, 2.2; no ICP is printed)",
+          "a box keeps the turntable's surroundings (0.4 m from the axis, z from -0.01 m): the paper does not say how "
+          "the room was removed, and the pot fit needs it gone (the synthetic merged scans are cropped the same way)",
           "filter.mie is our stand-in for the unpublished multi-view interference elimination (IterationTimes 6)",
           "MLS and MIE act on the plant points only; the non-plant points keep their positions for the pot fit"};
       v.push_back(std::move(p));

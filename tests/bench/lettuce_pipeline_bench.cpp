@@ -22,7 +22,6 @@
 #include "harness/pipeline.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
-#include "support/quiet_stderr.hpp"
 #include "synthetic/presets.hpp"
 
 namespace {
@@ -96,14 +95,16 @@ void run_lettuce(benchmark::State& state, bool with_pcl_mls) {
   state.counters["views"] = static_cast<double>(raw.views.size());
 }
 
-void BM_LettucePipeline_Ours(benchmark::State& state) {
-  const tb::test::QuietStderr quiet;
-  run_lettuce(state, false);
+void run_guarded(benchmark::State& state, bool with_pcl_mls) {
+  try {
+    run_lettuce(state, with_pcl_mls);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+  }
 }
-void BM_LettucePipeline_PclMls(benchmark::State& state) {
-  const tb::test::QuietStderr quiet;
-  run_lettuce(state, true);
-}
+
+void BM_LettucePipeline_Ours(benchmark::State& state) { run_guarded(state, false); }
+void BM_LettucePipeline_PclMls(benchmark::State& state) { run_guarded(state, true); }
 
 }  // namespace
 
