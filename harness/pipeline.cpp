@@ -39,7 +39,13 @@ std::vector<PlantUnit> units_of(const Dataset& dataset, Level level) {
     return units;
   }
   std::map<std::string, std::size_t> by_path;
-  const auto key = [](const SampleSource& s) { return s.path.lexically_normal().string(); };
+  // A row is keyed by its file; a row of raw views only (no file) by its
+  // views folder, and an in-memory sample by its id.
+  const auto key = [](const SampleSource& s) {
+    if (!s.path.empty()) return "file:" + s.path.lexically_normal().string();
+    if (!s.views.empty()) return "views:" + s.views.lexically_normal().string();
+    return "id:" + s.meta.id;
+  };
   // Plant rows first claim their files.
   for (const auto& s : dataset.samples)
     if (s.meta.level == Level::Plant && !s.label) {

@@ -337,3 +337,22 @@ TEST(Pipelines, SegmentedLeavesAreMatchedAndMeasuredAgainstTheirRows) {
   EXPECT_NE(r2.stages[1].report.notes.back().find("each of"), std::string::npos);
   EXPECT_EQ(r2.plants[0].segmentation->leaves_found, 2u);  // flat leaves stay flat: labels kept, matches kept
 }
+
+TEST(Pipelines, RowsWithoutAFileAreOnePlantEach) {
+  // In-memory samples (and rows of raw views only) have no file to share.
+  std::vector<Sample> samples(2);
+  for (int k = 0; k < 2; ++k) {
+    samples[k].id = "plant_" + std::to_string(k);
+    samples[k].level = Level::Plant;
+    for (int i = 0; i < 50; ++i) samples[k].cloud.points.emplace_back(0.001 * i, 0.0, 0.1 * (k + 1));
+  }
+  Pipeline p;
+  p.name = "test-box";
+  p.citation = {"mvs-ornamentals", "II-D"};
+  p.summary = "test";
+  p.steps = {{"filter.box", {{"z_max", "0.15"}}, false, false}};
+  const auto r = run_pipeline(p, dataset_from_samples("mem", samples), PipelineOptions{});
+  ASSERT_EQ(r.plants.size(), 2u);
+  EXPECT_EQ(r.plants[0].points, 50u);
+  EXPECT_EQ(r.plants[1].points, 0u);  // above the box
+}
