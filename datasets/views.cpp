@@ -202,30 +202,6 @@ PointCloud depth_to_cloud(const DepthImage& image, const DepthIntrinsics& k, con
   return cloud;
 }
 
-Eigen::Isometry3d turntable_pose_from_axis(const Vec3& axis_point, const Vec3& axis_direction, double angle_deg) {
-  const double n = axis_direction.norm();
-  if (!(n > 0.0) || !axis_direction.allFinite() || !axis_point.allFinite() || !std::isfinite(angle_deg))
-    fail_input(fmt::format("views: turntable axis through ({}, {}, {}) along ({}, {}, {}) at {} deg is not usable",
-                           axis_point.x(), axis_point.y(), axis_point.z(), axis_direction.x(), axis_direction.y(),
-                           axis_direction.z(), angle_deg));
-  const Vec3 z = axis_direction / n;
-  const Vec3 forward = Vec3::UnitZ();  // the optical axis in the camera frame
-  Vec3 y = forward - forward.dot(z) * z;
-  if (y.norm() < 1e-6)
-    fail_input(fmt::format("views: turntable axis ({}, {}, {}) runs along the optical axis: no y direction",
-                           z.x(), z.y(), z.z()));
-  y.normalize();
-  const Vec3 x = y.cross(z);
-  Eigen::Matrix3d frame;  // columns: the turntable axes in camera coordinates
-  frame.col(0) = x;
-  frame.col(1) = y;
-  frame.col(2) = z;
-  Eigen::Isometry3d pose0 = Eigen::Isometry3d::Identity();
-  pose0.linear() = frame.transpose();
-  pose0.translation() = -(frame.transpose() * axis_point);
-  return Eigen::Isometry3d(Eigen::AngleAxisd(-angle_deg * kDeg, Vec3::UnitZ())) * pose0;
-}
-
 std::vector<ScanView> read_synth_views(const fs::path& poses_csv) {
   const CsvTable table = read_commented_csv(poses_csv);
   std::vector<std::string> required{"view", "table_angle_deg"};

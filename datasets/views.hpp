@@ -56,6 +56,7 @@
 
 #include "core/geometry.hpp"
 #include "core/sample.hpp"
+#include "core/turntable.hpp"
 
 namespace tb {
 
@@ -85,11 +86,7 @@ struct DepthIntrinsics {
 [[nodiscard]] PointCloud depth_to_cloud(const DepthImage& image, const DepthIntrinsics& intrinsics,
                                         const std::string& what = "depth image");
 
-// The camera -> turntable pose of a view taken at table angle `angle_deg`,
-// the axis given in the camera frame (see views.csv above). Throws tb::Error
-// (Input) on a zero axis or one along the optical axis.
-[[nodiscard]] Eigen::Isometry3d turntable_pose_from_axis(const Vec3& axis_point, const Vec3& axis_direction,
-                                                         double angle_deg);
+// Poses of views.csv rows: core/turntable.hpp turntable_pose_from_axis.
 
 // Reads a views directory of either layout, views in the file's row order.
 [[nodiscard]] std::vector<ScanView> read_views(const std::filesystem::path& dir);

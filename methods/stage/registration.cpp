@@ -1,5 +1,7 @@
 #include "methods/stage/registration.hpp"
 
+#include "core/turntable.hpp"
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -336,22 +338,6 @@ std::vector<Vec3> region_points(const ScanView& view, const Eigen::Isometry3d& p
   return out;
 }
 
-// The camera -> turntable pose about an axis given in the camera frame, as
-// datasets/views.hpp turntable_pose_from_axis builds it (the methods do not
-// depend on the readers; a test checks that the two agree).
-Eigen::Isometry3d pose_about_axis(const Vec3& point, const Vec3& direction, double angle_deg) {
-  const Vec3 z = direction.normalized();
-  const Vec3 y = (Vec3::UnitZ() - Vec3::UnitZ().dot(z) * z).normalized();
-  Eigen::Matrix3d frame;
-  frame.col(0) = y.cross(z);
-  frame.col(1) = y;
-  frame.col(2) = z;
-  Eigen::Isometry3d pose0 = Eigen::Isometry3d::Identity();
-  pose0.linear() = frame.transpose();
-  pose0.translation() = -(frame.transpose() * point);
-  return Eigen::Isometry3d(Eigen::AngleAxisd(-angle_deg * kDeg, Vec3::UnitZ())) * pose0;
-}
-
 }  // namespace
 
 std::vector<PairAlignment> consecutive_alignment(const std::vector<ScanView>& views,
@@ -442,7 +428,7 @@ TurntableAxis estimate_turntable_axis(const std::vector<ScanView>& views, const 
   }
   axis.point = sum / static_cast<double>(used);
   axis.poses.reserve(views.size());
-  for (const auto& v : views) axis.poses.push_back(pose_about_axis(axis.point, axis.direction, v.table_angle_deg));
+  for (const auto& v : views) axis.poses.push_back(turntable_pose_from_axis(axis.point, axis.direction, v.table_angle_deg));
   return axis;
 }
 

@@ -220,7 +220,7 @@ struct PairAlignment {
 // (I - R) c = t, pinned to the plane through the guessed point normal to
 // the axis so that z = 0 stays at the guessed table top) is averaged over
 // the pairs, and every pose is rebuilt from the views' table angles about
-// the estimated axis (datasets/views.hpp turntable_pose_from_axis). The
+// the estimated axis (core/turntable.hpp turntable_pose_from_axis). The
 // camera is fixed in the lab: one camera frame for all views.
 // Limit (measured, tests/methods/stage_registration_test.cpp): a pair's
 // misalignment below the sample spacing is not resolved by point-to-point
