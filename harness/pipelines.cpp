@@ -4,7 +4,22 @@
 // printed, `choices` says what we chose.
 #include "harness/pipeline.hpp"
 
+#include <fmt/format.h>
+
 namespace tb {
+namespace {
+
+// filter.box keeping |x|, |y| <= half_width and z in [z_min, z_max] (m).
+PipelineStep box_step(double half_width, double z_min, double z_max) {
+  const auto v = [](double x) { return fmt::format("{}", x); };
+  return {"filter.box",
+          {{"x_min", v(-half_width)}, {"x_max", v(half_width)}, {"y_min", v(-half_width)}, {"y_max", v(half_width)},
+           {"z_min", v(z_min)}, {"z_max", v(z_max)}},
+          false,
+          false};
+}
+
+}  // namespace
 
 const std::vector<Pipeline>& builtin_pipelines() {
   static const std::vector<Pipeline> pipelines = [] {
@@ -17,8 +32,7 @@ const std::vector<Pipeline>& builtin_pipelines() {
                   "heights, total and projected leaf area, volume";
       p.steps = {
           {"reg.turntable", {}, false, true},
-          {"filter.box", {{"x_min", "-0.4"}, {"x_max", "0.4"}, {"y_min", "-0.4"}, {"y_max", "0.4"},
-                          {"z_min", "-0.01"}, {"z_max", "2"}}, false, false},
+          box_step(0.4, -0.01, 2),
           {"filter.hsi_plant", {}, false, false},
           {"filter.mie", {}, false, false},
           {"smooth.mls", {{"radius", "0.01"}}, false, false},
@@ -59,8 +73,7 @@ const std::vector<Pipeline>& builtin_pipelines() {
                   "difference of normals, overlap removal by curvature, region growing into leaves; then length, "
                   "width, inclination and area per leaf";
       p.steps = {
-          {"filter.box", {{"x_min", "-0.25"}, {"x_max", "0.25"}, {"y_min", "-0.25"}, {"y_max", "0.25"},
-                          {"z_min", "0.172"}, {"z_max", "0.672"}}, false, false},
+          box_step(0.25, 0.172, 0.672),
           {"filter.colour", {}, false, false},
           {"filter.radius_outlier", {}, false, false},
           {"seg.stem_don", {}, false, false},
@@ -85,8 +98,7 @@ const std::vector<Pipeline>& builtin_pipelines() {
           {"filter.statistical_outlier", {{"k", "10"}, {"alpha", "10"}}, true, false},
           {"reg.turntable", {}, false, true},
           {"reg.icp", {}, false, true},
-          {"filter.box", {{"x_min", "-0.4"}, {"x_max", "0.4"}, {"y_min", "-0.4"}, {"y_max", "0.4"},
-                          {"z_min", "0.172"}, {"z_max", "2"}}, false, false},
+          box_step(0.4, 0.172, 2),
           {"filter.statistical_outlier", {{"k", "30"}, {"alpha", "0.05"}}, false, false},
           {"seg.corn_leaf_cut", {}, false, false},
           {"smooth.mls", {{"radius", "0.05"}}, false, false, true},
@@ -109,8 +121,7 @@ const std::vector<Pipeline>& builtin_pipelines() {
       p.steps = {
           {"reg.turntable", {}, false, true},
           {"reg.icp", {}, false, true},
-          {"filter.box", {{"x_min", "-0.7"}, {"x_max", "0.7"}, {"y_min", "-0.7"}, {"y_max", "0.7"},
-                          {"z_min", "0.252"}, {"z_max", "3"}}, false, false},
+          box_step(0.7, 0.252, 3),
           {"filter.statistical_outlier", {{"k", "30"}, {"alpha", "1"}}, false, false},
           {"filter.voxel", {{"spacing", "0.0078"}}, false, false},
           {"seg.region_growing", {}, false, false},
