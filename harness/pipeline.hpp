@@ -19,9 +19,9 @@
 //   methods    plant-level methods measure the final plant sample (its
 //              cloud and parts); leaf-level methods measure each predicted
 //              leaf part that matched a true leaf (harness/organ_match.hpp),
-//              as a leaf Sample whose parts hold the plant's "stem" and the
-//              whole "plant" cloud for methods that need context
-//              (angle.ransac_plane's stem axis). Leaf rows carry the true
+//              as a leaf Sample whose part "stem" holds the plant's stem for
+//              methods that need it (angle.ransac_plane's stem axis; the
+//              plant cloud itself is not copied per leaf). Leaf rows carry the true
 //              leaf's sample id and truth: measurement error on matched
 //              leaves only, kept apart from matching failures, which
 //              segmentation.csv counts.
