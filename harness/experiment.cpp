@@ -56,6 +56,7 @@ struct Configured {
   RunResult run;
   std::vector<SummaryRow> summary;
   std::string segmentation_md;  // pipelines: leaves found per plant
+  std::string registration_md;  // pipelines with a reg.* stage: residual per plant
 };
 
 std::string share_text(double v) { return std::isfinite(v) ? fmt::format("{:.3f}", v) : "–"; }
@@ -82,6 +83,37 @@ std::string segmentation_table(const PipelineResult& r) {
     md += fmt::format("| {} | {} | ok | {}/{} | {} | {} | {} | {} | {} |\n", p.plant_id, p.group, g.leaves_found,
                       g.leaves_true, g.leaves_predicted, share_text(g.leaf_precision), share_text(g.leaf_recall),
                       share_text(g.stem_precision), share_text(g.stem_recall));
+  }
+  return md;
+}
+
+// Per plant and registration step: the residual against the true poses
+// (rotation and translation RMS / max over the views, point RMS), with the
+// value before the step where the stage reports one (reg.icp).
+std::string registration_table(const PipelineResult& r) {
+  std::string md;
+  const auto value = [](const StageRecord& s, const std::string& key) {
+    const auto it = s.report.values.find(key);
+    return it == s.report.values.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+  };
+  const auto pair = [](double before, double after, double scale, int digits) {
+    if (!std::isfinite(after)) return std::string("–");
+    if (!std::isfinite(before)) return fmt::format("{:.{}f}", after * scale, digits);
+    return fmt::format("{:.{}f} → {:.{}f}", before * scale, digits, after * scale, digits);
+  };
+  for (const auto& s : r.stages) {
+    if (!s.ok || !s.report.values.contains("rotation_rms_deg")) continue;
+    if (md.empty())
+      md = "\n## Registration residual against the true poses (per plant; before → after where the step refines)\n\n"
+           "| plant | step | views | rotation RMS ° | rotation max ° | translation RMS mm | translation max mm | "
+           "point RMS mm |\n| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    md += fmt::format("| {} | {} {} | {} | {} | {} | {} | {} | {} |\n", s.plant_id, s.step + 1, s.stage,
+                      std::isfinite(value(s, "views")) ? fmt::format("{:.0f}", value(s, "views")) : "–",
+                      pair(value(s, "rotation_rms_deg_before"), value(s, "rotation_rms_deg"), 1.0, 3),
+                      pair(value(s, "rotation_max_deg_before"), value(s, "rotation_max_deg"), 1.0, 3),
+                      pair(value(s, "translation_rms_before"), value(s, "translation_rms"), 1e3, 2),
+                      pair(value(s, "translation_max_before"), value(s, "translation_max"), 1e3, 2),
+                      pair(value(s, "point_rms_before"), value(s, "point_rms"), 1e3, 2));
   }
   return md;
 }
@@ -115,6 +147,7 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
                       {"stages.csv", stages_csv(pr)}};
     c.run = pr.run;
     c.segmentation_md = segmentation_table(pr);
+    c.registration_md = registration_table(pr);
   } else {
     c.run = run_methods(ds, builtin_registry().match(e.methods), ro);
   }
@@ -549,6 +582,10 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
   md += fmt::format("- data: preset `{}` ({}), {} samples, sensor {}, seed {}\n", e.preset, preset.description,
                     main.run.samples, sensor_name(e.sensor.value_or(preset.sensor)), e.seed);
   if (!e.pipeline.empty()) md += fmt::format("- pipeline: `{}` (its stages and their costs: [run/report.md](run/report.md))\n", e.pipeline);
+  if (e.write_views)
+    md += fmt::format("- raw views synthesised; the rig's reported view poses err by {} ° and {} mm per view (random "
+                      "directions, seeded)\n",
+                      e.pose_rotation_error_deg, e.pose_translation_error * 1e3);
   md += fmt::format("- methods: {}\n- commit: {}\n", fmt::join(main.run.methods, ", "), source_commit());
   for (const auto& [id, kv] : e.settings)
     for (const auto& [k, v] : kv) md += fmt::format("- setting: `{}` {} = {}\n", id, k, v);
@@ -557,6 +594,7 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
   if (!ctx.command_line.empty()) md += fmt::format("- command: `{}`\n", ctx.command_line);
   md += "- the main run's full report: [run/report.md](run/report.md)\n";
   md += main.segmentation_md;
+  md += main.registration_md;
 
   for (const auto& p : e.published) md += published_section(e, p, main, ctx);
   for (const auto& f : e.fits) md += fits_section(e, f, main, ctx);

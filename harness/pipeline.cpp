@@ -300,6 +300,7 @@ PlantOutput run_plant(const Pipeline& p, const PlantUnit& unit, const PipelineOp
     leaf.source_path = sample->source_path;
     leaf.cloud = sample->parts.at(match.part);
     if (auto st = sample->parts.find(kPartStem); st != sample->parts.end()) leaf.parts[kPartStem] = st->second;
+    if (auto st = sample->parts.find(kPartStemAxis); st != sample->parts.end()) leaf.parts[kPartStemAxis] = st->second;
     for (std::size_t k = 0; k < methods.size(); ++k) {
       const Method* m = methods[k];
       if (m->level != Level::Leaf) continue;

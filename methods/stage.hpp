@@ -36,6 +36,10 @@ namespace tb {
 // every pipeline the same way. A stage that segments leaves replaces any
 // leaf parts an earlier stage left.
 inline constexpr const char* kPartStem = "stem";
+// Points on the stem's centre line, bottom to top, where a stage models one
+// (seg.corn_leaf_cut: the slice-ellipse centres through which corn-tof's L
+// is fitted, 2.2); leaf angle methods take it as the stem axis.
+inline constexpr const char* kPartStemAxis = "stem_axis";
 [[nodiscard]] std::string leaf_part_name(int number);      // 1 -> "leaf_001"
 [[nodiscard]] bool is_leaf_part(const std::string& name);  // "leaf_" followed by digits
 // Removes every leaf part from `sample.parts`.

@@ -108,7 +108,10 @@ const OptionBinder<RansacPlaneOptions>& binder() {
              "ours: PCL SACSegmentation's optimize-coefficients default");
     o.option("stem_window", &RansacPlaneOptions::stem_window, 0.0, 10.0, "m",
              "stem axis from the stem points this far along it from the leaf's junction; 0 = all stem points",
-             "ours: the paper's axis is the stem cylinder's centre line");
+             "ours: used only without the centre line");
+    o.option("centre_line", &RansacPlaneOptions::centre_line, 0, 1, "",
+             "the stem axis is the slice-ellipse centre line L (part stem_axis) when the sample has it",
+             "corn-tof 2.4.3");
     return o;
   }();
   return b;
@@ -127,17 +130,13 @@ void register_angle_ransac_plane(Registry& registry) {
   m.options = binder().specs();
   m.measure = [](const Sample& sample, const MethodCall& call) {
     const auto o = binder().apply(kId, call.settings);
-    const auto it = sample.parts.find(kPartStem);
-    if (it == sample.parts.end() || it->second.empty())
-      fail(fmt::format("{}: the leaf sample has no '{}' part (its plant's stem points, which the pipeline supplies): "
-                       "no stem axis",
-                       kId, kPartStem));
-    const Line3 axis = stem_axis_near_leaf(it->second.points, sample.cloud.points, o.stem_window, sample.frame.up, kId);
+    std::string axis_source;
+    const Line3 axis = leaf_stem_axis(sample, o.centre_line, o.stem_window, kId, &axis_source);
     const RansacPlaneResult r = angle_ransac_plane(sample.cloud.points, axis, o, call.seed);
     Measurement out;
     out.values[Trait::LeafAngle] = r.leaf_angle;
-    out.notes.push_back(fmt::format("{} leaf points within {} m of the stem axis, {} inliers after {} iterations",
-                                    r.near_points, o.radius, r.inliers, r.iterations));
+    out.notes.push_back(fmt::format("{} leaf points within {} m of the stem axis ({}), {} inliers after {} iterations",
+                                    r.near_points, o.radius, axis_source, r.inliers, r.iterations));
     return out;
   };
   registry.add(std::move(m));

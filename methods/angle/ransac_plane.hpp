@@ -15,11 +15,13 @@
 // iterations.
 //
 // Where the paper is silent (ours):
-//   the stem axis: the paper's L is the slice-ellipse centre line
-//       (stem.slice_ellipse). A leaf sample carries its plant's stem points
-//       in the part "stem" (kPartStem; the pipeline supplies it); the axis
-//       is the PCA line of the stem points within stem_window (0.05 m)
-//       along the axis of the leaf's junction (stem_axis_near_leaf,
+//   the stem axis is the paper's L, the slice-ellipse centre line
+//       (stem.slice_ellipse), when the leaf sample carries its plant's part
+//       "stem_axis" (kPartStemAxis: seg.corn_leaf_cut writes the centres,
+//       the pipeline hands them to each leaf; centre_line = true). Without
+//       it (another segmentation, or centre_line = false) the axis is the
+//       PCA line of the part "stem"'s points within stem_window (0.05 m)
+//       along the axis of the leaf's junction (ours; leaf_stem_axis,
 //       methods/stem/corn_common.hpp);
 //   inlier distance 0.005 m (the paper fits MLS-smoothed points);
 //   refine = true: the kept plane is refitted by least squares (PCA) to its
@@ -28,7 +30,7 @@
 //   a degenerate sample (collinear points) counts as an iteration.
 //
 // Preconditions: at least 3 leaf points within the radius, not collinear;
-// at least 3 stem points. Throws tb::Error naming angle.ransac_plane and the
+// a stem centre line or at least 3 stem points. Throws tb::Error naming angle.ransac_plane and the
 // value otherwise. Deterministic given the seed. Cost O(k n).
 #pragma once
 
@@ -50,6 +52,7 @@ struct RansacPlaneOptions {
   double inlier_distance = 0.005;  // m, (0, 1] (ours)
   bool refine = true;              // least-squares refit to the inliers (ours, PCL's default)
   double stem_window = 0.05;       // m, stem points this far along the axis from the junction, [0, 10]; 0 = all (ours)
+  bool centre_line = true;         // the stem centre line L when the sample has it (corn-tof 2.4.3)
 };
 
 struct RansacPlaneResult {

@@ -106,7 +106,11 @@ const OptionBinder<SkeletonAngleOptions>& binder() {
     o.option("initial_length", &SkeletonAngleOptions::initial_length, 1e-6, 10.0, "m",
              "skeleton length whose direction is the leaf's", "ours: the 0.05 m of corn-tof 3.4's plane fit");
     o.option("stem_window", &SkeletonAngleOptions::stem_window, 0.0, 10.0, "m",
-             "stem axis from the stem points this far along it from the junction; 0 = all", "ours");
+             "stem axis from the stem points this far along it from the junction; 0 = all", "ours: used only without the "
+             "centre line");
+    o.option("centre_line", &SkeletonAngleOptions::centre_line, 0, 1, "",
+             "the stem axis is the slice-ellipse centre line L (part stem_axis) when the sample has it",
+             "corn-tof 2.4.3");
     return o;
   }();
   return b;
@@ -124,17 +128,13 @@ void register_angle_skeleton(Registry& registry) {
   m.options = binder().specs();
   m.measure = [](const Sample& sample, const MethodCall& call) {
     const auto o = binder().apply(kId, call.settings);
-    const auto it = sample.parts.find(kPartStem);
-    if (it == sample.parts.end() || it->second.empty())
-      fail(fmt::format("{}: the leaf sample has no '{}' part (its plant's stem points, which the pipeline supplies): "
-                       "no stem axis",
-                       kId, kPartStem));
-    const Line3 axis = stem_axis_near_leaf(it->second.points, sample.cloud.points, o.stem_window, sample.frame.up, kId);
+    std::string axis_source;
+    const Line3 axis = leaf_stem_axis(sample, o.centre_line, o.stem_window, kId, &axis_source);
     const SkeletonAngleResult r = angle_skeleton(sample.cloud.points, axis, o);
     Measurement out;
     out.values[Trait::LeafAngle] = r.leaf_angle;
-    out.notes.push_back(fmt::format("skeleton of {} nodes from the junction at ({:.4f}, {:.4f}, {:.4f}) m",
-                                    r.nodes.size(), r.junction.x(), r.junction.y(), r.junction.z()));
+    out.notes.push_back(fmt::format("skeleton of {} nodes from the junction at ({:.4f}, {:.4f}, {:.4f}) m; stem axis: {}",
+                                    r.nodes.size(), r.junction.x(), r.junction.y(), r.junction.z(), axis_source));
     return out;
   };
   registry.add(std::move(m));

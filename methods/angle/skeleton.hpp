@@ -4,7 +4,8 @@
 // skeleton by hand; neither is reproducible here, so the skeleton and the
 // reading are ours, kept simple:
 //   1. the leaf's junction: the leaf point nearest the stem axis (the axis
-//      as angle.ransac_plane finds it from the part "stem");
+//      as angle.ransac_plane finds it: the centre line L from the part
+//      "stem_axis", else from the part "stem");
 //   2. geodesic distance from the junction on the symmetrised kNN graph of
 //      the leaf points (k = 8; methods/common/graph.hpp), Dijkstra;
 //   3. skeleton nodes: centroids of the level sets of that distance, bins
@@ -21,7 +22,7 @@
 // the first 5 cm, which on a leaf that arches away from the stem is
 // steeper than the plane near the stem is.
 //
-// Preconditions: at least 3 stem points, at least 2 skeleton nodes within
+// Preconditions: a stem centre line or at least 3 stem points, at least 2 skeleton nodes within
 // initial_length. Throws tb::Error naming angle.skeleton otherwise.
 // Deterministic. Cost O(n log n).
 #pragma once
@@ -41,6 +42,7 @@ struct SkeletonAngleOptions {
   double bin = 0.005;           // m, width of the geodesic level sets, (0, 1] (ours)
   double initial_length = 0.05; // m, skeleton length for the initial direction, (0, 10] (ours)
   double stem_window = 0.05;    // m, as angle.ransac_plane's, [0, 10] (ours)
+  bool centre_line = true;      // as angle.ransac_plane's (corn-tof 2.4.3)
 };
 
 struct SkeletonAngleResult {

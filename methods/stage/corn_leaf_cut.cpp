@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <utility>
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
@@ -88,7 +90,62 @@ std::vector<Concavity> upward_concavities(const cv::Mat& mask, cv::Point top, in
   return out;
 }
 
+// Splits `current` along the cut from concavity q toward the stem top (a
+// line to `top` when q is above it, else a horizontal line to x = top.x):
+// the labels of the two largest pieces (farther from `top` first), or
+// nothing when the cut does not split it. `labels` receives the pieces.
+std::optional<std::pair<int, int>> cut_at(const cv::Mat& current, cv::Point q, cv::Point top, const CornLeafCutOptions& o,
+                                          cv::Mat& labels) {
+  cv::Mat cut = current.clone();
+  const cv::Point to = q.y >= top.y ? top : cv::Point(top.x, q.y);
+  cv::line(cut, q, to, cv::Scalar(0), o.cut_thickness, cv::LINE_8);
+  cv::Mat ps, pc;
+  const int np = cv::connectedComponentsWithStats(cut, labels, ps, pc, 8, CV_32S);
+  std::vector<int> pieces;
+  for (int l = 1; l < np; ++l)
+    if (ps.at<int>(l, cv::CC_STAT_AREA) >= o.min_component) pieces.push_back(l);
+  if (pieces.size() < 2) return std::nullopt;
+  std::sort(pieces.begin(), pieces.end(),
+            [&](int a, int b) { return ps.at<int>(a, cv::CC_STAT_AREA) > ps.at<int>(b, cv::CC_STAT_AREA); });
+  const auto dist = [&](int l) { return std::hypot(pc.at<double>(l, 0) - top.x, pc.at<double>(l, 1) - top.y); };
+  return dist(pieces[0]) > dist(pieces[1]) ? std::pair{pieces[0], pieces[1]} : std::pair{pieces[1], pieces[0]};
+}
+
 }  // namespace
+
+std::size_t corn_leaf_second_pass(std::span<const Vec3> plant, std::vector<std::size_t>& a, std::vector<std::size_t>& b,
+                                  const Vec3& across, const Vec3& stem_top, const CornLeafCutOptions& o) {
+  if (a.size() < 5) return 0;
+  // PROJECTION TO YZ PLANE (the paper's y is vertical: the plane across the
+  // widest direction), CLOSING with d.
+  std::vector<Eigen::Vector2d> yz(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) yz[k] = Eigen::Vector2d(plant[a[k]].dot(across), plant[a[k]].z());
+  RasterOptions ro{o.pixel, o.closing_radius + 2, o.max_image_pixels};
+  Raster r = rasterise(yz, ro, kId);
+  close_disk(r.image, o.closing_radius);
+  const cv::Point top = r.pixel_of(Eigen::Vector2d(stem_top.dot(across), stem_top.z()));
+  cv::Mat current = r.image.clone();
+  std::vector<char> moved(a.size(), 0);
+  std::size_t n_moved = 0;
+  for (const auto& q : upward_concavities(current, top, o.min_defect_depth)) {
+    cv::Mat labels;
+    const auto split = cut_at(current, q.at, top, o, labels);
+    if (!split) continue;
+    // P_c: the piece nearer the stem top, deleted from P_a, added to P_b.
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      if (moved[k]) continue;
+      const cv::Point px = r.pixel_of(yz[k]);
+      if (labels.at<int>(px.y, px.x) == split->second) moved[k] = 1, ++n_moved;
+    }
+    current = (labels == split->first);
+  }
+  if (n_moved == 0) return 0;
+  std::vector<std::size_t> keep;
+  for (std::size_t k = 0; k < a.size(); ++k) (moved[k] ? b : keep).push_back(a[k]);
+  a.swap(keep);
+  std::sort(b.begin(), b.end());
+  return n_moved;
+}
 
 CornLeafCut corn_leaf_cut(std::span<const Vec3> plant, const CornLeafCutOptions& o, const SliceEllipseOptions& so) {
   check(o);
@@ -159,24 +216,11 @@ CornLeafCut corn_leaf_cut(std::span<const Vec3> plant, const CornLeafCutOptions&
     const auto concavities = upward_concavities(current, stem_top, o.min_defect_depth);
     out.concavities = concavities.size();
     for (const auto& q : concavities) {
-      cv::Mat cut = current.clone();
-      const cv::Point to = q.at.y >= stem_top.y ? stem_top : cv::Point(stem_top.x, q.at.y);
-      cv::line(cut, q.at, to, cv::Scalar(0), o.cut_thickness, cv::LINE_8);
-      cv::Mat pl, ps, pc;
-      const int np = cv::connectedComponentsWithStats(cut, pl, ps, pc, 8, CV_32S);
-      std::vector<int> pieces;
-      for (int l = 1; l < np; ++l)
-        if (ps.at<int>(l, cv::CC_STAT_AREA) >= o.min_component) pieces.push_back(l);
-      if (pieces.size() < 2) continue;  // no split
-      std::sort(pieces.begin(), pieces.end(),
-                [&](int a, int b) { return ps.at<int>(a, cv::CC_STAT_AREA) > ps.at<int>(b, cv::CC_STAT_AREA); });
-      const auto dist = [&](int l) {
-        return std::hypot(pc.at<double>(l, 0) - stem_top.x, pc.at<double>(l, 1) - stem_top.y);
-      };
-      const int far = dist(pieces[0]) > dist(pieces[1]) ? pieces[0] : pieces[1];
-      const int near = far == pieces[0] ? pieces[1] : pieces[0];
-      leaf_of(roi).setTo(++next_id, pl == far);
-      current = (pl == near);
+      cv::Mat pl;
+      const auto split = cut_at(current, q.at, stem_top, o, pl);
+      if (!split) continue;  // no split
+      leaf_of(roi).setTo(++next_id, pl == split->first);  // the farther piece is a leaf
+      current = (pl == split->second);                    // the nearer one is cut on
       ++out.cuts;
     }
     leaf_of(roi).setTo(++next_id, current);  // ours: the remainder is a leaf
@@ -220,6 +264,15 @@ CornLeafCut corn_leaf_cut(std::span<const Vec3> plant, const CornLeafCutOptions&
     }
   }
   out.unassigned = loose.size();
+  // Alg. 3: the two top-most leaves (the last two Alg. 2 gave: P_Nl and
+  // P_Nl-1), each in turn as P_a, the other as P_b.
+  if (o.second_pass && next_id >= 2) {
+    auto& top_leaf = by_id[static_cast<std::size_t>(next_id)];
+    auto& next_leaf = by_id[static_cast<std::size_t>(next_id) - 1];
+    const Vec3 across = Vec3::UnitZ().cross(u).normalized();
+    out.moved_points += corn_leaf_second_pass(plant, top_leaf, next_leaf, across, sm.top, o);
+    out.moved_points += corn_leaf_second_pass(plant, next_leaf, top_leaf, across, sm.top, o);
+  }
   for (auto& l : by_id)
     if (!l.empty()) {
       std::sort(l.begin(), l.end());
@@ -256,6 +309,9 @@ const OptionBinder<CornLeafCutOptions>& binder() {
              "stem points: inside e3 scaled by this about the centre line", "ours");
     o.option("assign_distance", &CornLeafCutOptions::assign_distance, 0.0, 10.0, "m",
              "points off every leaf pixel join the nearest within this", "ours");
+    o.option("second_pass", &CornLeafCutOptions::second_pass, 0, 1, "",
+             "Alg. 3: move points between the two top-most leaves at concavities of their y-z projections",
+             "corn-tof 2.3.3, Alg. 3");
     o.option("max_image_pixels", &CornLeafCutOptions::max_image_pixels, 1e4, 1e10, "px", "largest side-view raster",
              "ours: a guard against a wrong unit");
     return o;
@@ -268,9 +324,9 @@ const OptionBinder<CornLeafCutOptions>& binder() {
 void register_seg_corn_leaf_cut(StageRegistry& registry) {
   Stage s;
   s.id = kId;
-  s.citation = {"corn-tof", "2.3-2.3.3, Alg. 2, 3.3"};
+  s.citation = {"corn-tof", "2.3-2.3.3, Alg. 2-3, 3.3"};
   s.summary = "stem by slice ellipses; side view without the stem box, closed and opened; the top clump cut at "
-              "upward concavities toward the stem top (parts leaf_001.., stem)";
+              "upward concavities toward the stem top; the two top leaves mended in the y-z view (parts leaf_001.., stem)";
   s.options = binder().specs();
   s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
     const CornLeafCutOptions o = binder().apply(kId, call.settings);
@@ -281,6 +337,9 @@ void register_seg_corn_leaf_cut(StageRegistry& registry) {
     const CornLeafCut cut = corn_leaf_cut(sample.cloud.points, o);
     clear_leaf_parts(sample);
     sample.parts[kPartStem] = sample.cloud.subset(cut.stem);
+    PointCloud centre_line;
+    centre_line.points = cut.stem_model.centres;
+    sample.parts[kPartStemAxis] = std::move(centre_line);
     for (std::size_t k = 0; k < cut.leaves.size(); ++k)
       sample.parts[leaf_part_name(static_cast<int>(k) + 1)] = sample.cloud.subset(cut.leaves[k]);
     auto& v = report.values;
@@ -290,11 +349,12 @@ void register_seg_corn_leaf_cut(StageRegistry& registry) {
     v["components"] = static_cast<double>(cut.components);
     v["concavities"] = static_cast<double>(cut.concavities);
     v["cuts"] = static_cast<double>(cut.cuts);
+    v["second_pass_moved_points"] = static_cast<double>(cut.moved_points);
     v["stem_top_z"] = cut.stem_model.top.z();
-    report.notes.push_back(fmt::format("{}: {} leaves ({} components, {} cuts at {} upward concavities), {} stem points, "
-                                       "{} unassigned; stem top z = {:.4f} m",
+    report.notes.push_back(fmt::format("{}: {} leaves ({} components, {} cuts at {} upward concavities, {} points moved "
+                                       "by the second pass), {} stem points, {} unassigned; stem top z = {:.4f} m",
                                        kId, cut.leaves.size(), cut.components, cut.cuts, cut.concavities,
-                                       cut.stem.size(), cut.unassigned, cut.stem_model.top.z()));
+                                       cut.moved_points, cut.stem.size(), cut.unassigned, cut.stem_model.top.z()));
   };
   registry.add(std::move(s));
 }

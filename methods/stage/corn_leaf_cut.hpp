@@ -19,6 +19,14 @@
 //          that splits the component, the part farther from (x_t, y_t) is a
 //          leaf and the nearer one is cut on; the rest is a leaf too.
 //   Reprojection to 3-D: a point belongs to the leaf whose pixels it falls on.
+//   2.3.3  Alg. 3, the second pass: for the two top-most leaves (the last
+//          two Alg. 2 produced, P_Nl and P_Nl-1), first with P_a = P_Nl and
+//          P_b = P_Nl-1, then the other way round: P_a is projected onto the
+//          vertical plane across the widest direction (the paper's y-z
+//          plane), rasterised at t_q and closed with d; at each upward
+//          concavity of its contour it is cut toward the stem top as in
+//          Alg. 2, and the points of the piece nearer the stem top (P_c) move
+//          from P_a to P_b (corn_leaf_second_pass).
 // Outputs the predicted leaves as parts "leaf_001".. (numbered from the
 // bottom by their lowest point) and the stem points as part "stem"
 // (methods/stage.hpp), subsets of the cloud with every attribute (true
@@ -41,8 +49,13 @@
 //   points on no leaf pixel (removed by the opening, the cut lines or the
 //       stem box) join the nearest leaf pixel within assign_distance
 //       (0.005 m), else stay unassigned (counted in the report);
-//   Alg. 3 (the second pass that moves points between the two top leaves
-//       in the y-z projection) is not implemented.
+//   Alg. 3: after a cut, the farther piece is cut on at the next
+//       concavity (the printed loop leaves o0 as it was; the concavities
+//       were found on the whole contour); the disk d is d2; points of P_a on
+//       no piece (the cut line) stay in P_a; the pass runs on the leaves
+//       after the reprojection and the nearest-pixel assignment; the two
+//       top-most leaves are the remainder of the top clump and the last
+//       piece cut off it (or the component below when nothing was cut).
 //
 // Preconditions: z up; the cloud is the plant (pot and soil removed).
 // Throws tb::Error naming seg.corn_leaf_cut and the value otherwise.
@@ -70,6 +83,7 @@ struct CornLeafCutOptions {
   int cut_thickness = 3;          // px, [1, 100] (ours)
   double stem_margin = 1.5;       // e3 scale for the stem points, [0, 100] (ours)
   double assign_distance = 0.005; // m, [0, 10] (ours)
+  bool second_pass = true;        // Alg. 3 (corn-tof 2.3.3)
   double max_image_pixels = 4e8;  // [1e4, 1e10] (ours)
 };
 
@@ -82,10 +96,18 @@ struct CornLeafCut {
   std::size_t components = 0;                    // components of I4 (2.3.2)
   std::size_t concavities = 0;                   // upward concavities of the top component
   std::size_t cuts = 0;                          // cuts that split it
+  std::size_t moved_points = 0;                  // points moved by Alg. 3 (both directions)
 };
 
 [[nodiscard]] CornLeafCut corn_leaf_cut(std::span<const Vec3> plant, const CornLeafCutOptions& options = {},
                                         const SliceEllipseOptions& stem_options = {});
+
+// One direction of Alg. 3: points of leaf `a` (indices into `plant`) in
+// the pieces of a's projection (coordinates p . across, z) nearer
+// `stem_top` at each upward concavity move to `b` (kept ascending). Returns
+// the points moved.
+std::size_t corn_leaf_second_pass(std::span<const Vec3> plant, std::vector<std::size_t>& a, std::vector<std::size_t>& b,
+                                  const Vec3& across, const Vec3& stem_top, const CornLeafCutOptions& options = {});
 
 void register_seg_corn_leaf_cut(StageRegistry& registry);
 

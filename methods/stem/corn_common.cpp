@@ -104,6 +104,29 @@ Line3 stem_axis_near_leaf(std::span<const Vec3> stem, std::span<const Vec3> leaf
   return pca_line(near, up, method);
 }
 
+Line3 leaf_stem_axis(const Sample& leaf, bool centre_line, double window, const std::string& method,
+                     std::string* source) {
+  if (const auto it = leaf.parts.find(kPartStemAxis); centre_line && it != leaf.parts.end() && it->second.size() >= 2) {
+    const auto& c = it->second.points;
+    bool distinct = false;
+    for (const auto& p : c) distinct = distinct || (p - c.front()).norm() > 0.0;
+    if (distinct) {
+      if (source) *source = fmt::format("the stem centre line L through {} slice-ellipse centres", c.size());
+      if (c.size() >= 3) return pca_line(c, leaf.frame.up, method);
+      Line3 l{c.front(), (c.back() - c.front()).normalized()};
+      if (l.direction.dot(leaf.frame.up) < 0) l.direction = -l.direction;
+      return l;
+    }
+  }
+  const auto it = leaf.parts.find(kPartStem);
+  if (it == leaf.parts.end() || it->second.empty())
+    fail(fmt::format("{}: the leaf sample has no '{}' or '{}' part (its plant's stem centre line or stem points, which "
+                     "the pipeline supplies): no stem axis",
+                     method, kPartStemAxis, kPartStem));
+  if (source) *source = fmt::format("the PCA line of {} stem points near the junction", it->second.size());
+  return stem_axis_near_leaf(it->second.points, leaf.cloud.points, window, leaf.frame.up, method);
+}
+
 double line_angle_deg(const Vec3& a, const Vec3& b) {
   const double c = std::abs(a.normalized().dot(b.normalized()));
   return std::acos(std::min(1.0, c)) * 180.0 / std::numbers::pi;

@@ -55,6 +55,16 @@ struct Line3 {
 [[nodiscard]] Line3 stem_axis_near_leaf(std::span<const Vec3> stem, std::span<const Vec3> leaf, double window,
                                         const Vec3& up, const std::string& method);
 
+// The stem axis of a leaf sample for the leaf angle methods: with
+// `centre_line` and a part "stem_axis" of at least 2 points (kPartStemAxis:
+// corn-tof's slice-ellipse centres), their PCA line (the line through both
+// when there are 2), which is the paper's L (2.4.3); else
+// stem_axis_near_leaf of the part "stem" (ours). `source` (when not null)
+// receives which one was used. Throws tb::Error naming `method` when the
+// sample has neither.
+[[nodiscard]] Line3 leaf_stem_axis(const Sample& leaf, bool centre_line, double window, const std::string& method,
+                                   std::string* source = nullptr);
+
 // Angle between two lines, degrees, 0-90.
 [[nodiscard]] double line_angle_deg(const Vec3& a, const Vec3& b);
 

@@ -139,6 +139,7 @@ SliceEllipseStem stem_slice_ellipse(std::span<const Vec3> plant, const SliceElli
     const auto& e = out.linkage[i];
     centres.emplace_back(e.ellipse.centre.x(), e.ellipse.centre.y(), e.z);
   }
+  out.centres = centres;
   out.bottom = centres.front();
   out.top = centres.back();
   out.axis.point = centres.front();

@@ -88,6 +88,7 @@ struct SliceEllipseStem {
   std::vector<SliceEllipse> linkage;     // E2, bottom to top
   std::size_t e1 = 0;                    // index into linkage of e1 (0 unless bottom_area_ratio skipped)
   std::size_t stop = 0;                  // index into linkage of e_stop (Alg. 1)
+  std::vector<Vec3> centres;             // centres of e1 .. e_stop, bottom to top (L's fit points)
   Line3 axis;                            // L, direction up
   Vec3 bottom = Vec3::Zero();            // centre of e1 (on L's slice height)
   Vec3 top = Vec3::Zero();               // centre of e_stop: the stem top (x_t, y_t)

@@ -151,6 +151,24 @@ TEST(Experiment, OptionSweepGroupsAndFits) {
   EXPECT_NE(md.find("as in the main run, `lw.boundary_polygon` strip_width = 0.001"), std::string::npos) << md;
 }
 
+// A pipeline experiment from raw views (write_views) with the rig's poses
+// perturbed: the report states the perturbation and shows the registration
+// residual against the true poses, which for reg.turntable alone is the
+// perturbation itself (exactly 0.5 deg and 2 mm per view).
+TEST(Experiment, RawViewExperimentReportsTheRegistrationResidual) {
+  tb::test::TempDir d;
+  const auto file = write(d, "v.yaml",
+                          "name: views\npreset: lettuce-kinect\ncount: 1\nseed: 1\npipeline: lettuce-kinect\nbootstrap: 20\n"
+                          "write_views: true\npose_rotation_error_deg: 0.5\npose_translation_error: 0.002\n");
+  const std::string md = run_experiment(read_experiment(file), d.path() / "out", {});
+  EXPECT_NE(md.find("- raw views synthesised; the rig's reported view poses err by 0.5 ° and 2 mm per view"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("## Registration residual against the true poses"), std::string::npos) << md;
+  EXPECT_NE(md.find("| lettuce-kinect_0001 | 1 reg.turntable | 18 | 0.500 | 0.500 | 2.00 | 2.00 |"), std::string::npos)
+      << md;
+}
+
 // A pipeline experiment: stage settings, a published table without a method
 // column (trait -> method), a dimensional metric in the table's unit, and an
 // option sweep of one of the pipeline's stages.
@@ -179,6 +197,7 @@ TEST(Experiment, PipelineExperimentWithStageSweep) {
   EXPECT_EQ(md.find("leaf_size"), std::string::npos) << md;  // a trait without a method is not shown
   EXPECT_NE(md.find("## Sweep: mape against option `radius` of `smooth.mls`"), std::string::npos) << md;
   EXPECT_EQ(md.find("## Segmentation per plant"), std::string::npos);  // a leaf pipeline segments nothing
+  EXPECT_EQ(md.find("## Registration residual"), std::string::npos);   // nor registers views
   for (const char* f : {"run/stages.csv", "run/segmentation.csv", "sweeps/mls/sweep.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   // Settings and sweeps must name a stage or method of the pipeline.

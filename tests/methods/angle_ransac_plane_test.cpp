@@ -76,6 +76,37 @@ TEST(AngleRansacPlane, PlaneMeetingACylinderAtAKnownAngle) {
   }
 }
 
+// corn-tof 2.4.3 measures against the stem centre line L: with a part
+// "stem_axis" (the slice-ellipse centres) the axis is that line, not the
+// stem points' (centre_line = false falls back to them). A leaf plane at
+// 30 degrees from z meets a centre line tilted 10 degrees toward it at
+// exactly 20 degrees.
+TEST(AngleRansacPlane, StemAxisIsTheCentreLineWhenGiven) {
+  const auto stem = tb::test::elliptic_cylinder(0.005, 0.004, 0.3, {0, 0}, 0.0, 0.2, 0.002, 36);
+  Sample s = leaf_sample(leaf_strip(30.0, 0.1, 0.006, 0.2, 0.02, 0.002), stem);
+  const double tilt = 10.0 * std::numbers::pi / 180.0;
+  for (int k = 0; k < 5; ++k)
+    s.parts[kPartStemAxis].points.push_back(0.04 * k * Vec3(std::sin(tilt), 0.0, std::cos(tilt)));
+  const auto& method = builtin_registry().get("angle.ransac_plane");
+  const auto m = method.measure(s, {});
+  EXPECT_NEAR(m.values.at(Trait::LeafAngle), 20.0, 1e-7);
+  ASSERT_FALSE(m.notes.empty());
+  EXPECT_NE(m.notes.front().find("centre line L through 5 slice-ellipse centres"), std::string::npos) << m.notes.front();
+  MethodCall off;
+  off.settings = {{"centre_line", "false"}};
+  EXPECT_NEAR(method.measure(s, off).values.at(Trait::LeafAngle), 30.0, 1e-7);
+  // Two centres make the line through both; one (or coincident ones) is no line: the stem points.
+  s.parts[kPartStemAxis].points.resize(2);
+  EXPECT_NEAR(method.measure(s, {}).values.at(Trait::LeafAngle), 20.0, 1e-7);
+  s.parts[kPartStemAxis].points.resize(1);
+  EXPECT_NEAR(method.measure(s, {}).values.at(Trait::LeafAngle), 30.0, 1e-7);
+  // The skeleton baseline takes the same axis.
+  s.parts[kPartStemAxis].points = {Vec3::Zero(), 0.1 * Vec3(std::sin(tilt), 0.0, std::cos(tilt))};
+  const auto& skeleton = builtin_registry().get("angle.skeleton");
+  EXPECT_NE(skeleton.measure(s, {}).notes.back().find("stem centre line L"), std::string::npos);
+  EXPECT_NE(skeleton.measure(s, off).notes.back().find("PCA line of"), std::string::npos);
+}
+
 TEST(AngleRansacPlane, OutliersAndNoise) {
   const Line3 axis{Vec3::Zero(), Vec3::UnitZ()};
   for (double sd : {0.0, 0.0005, 0.001}) {
@@ -110,8 +141,8 @@ TEST(AngleRansacPlane, Errors) {
   Sample s;
   s.cloud.points = leaf;
   EXPECT_EQ(message_of([&] { (void)builtin_registry().get("angle.ransac_plane").measure(s, {}); }),
-            "angle.ransac_plane: the leaf sample has no 'stem' part (its plant's stem points, which the pipeline "
-            "supplies): no stem axis");
+            "angle.ransac_plane: the leaf sample has no 'stem_axis' or 'stem' part (its plant's stem centre line or stem "
+            "points, which the pipeline supplies): no stem axis");
   const Line3 far{Vec3(1, 1, 0), Vec3::UnitZ()};
   EXPECT_EQ(message_of([&] { (void)angle_ransac_plane(leaf, far, {}, 1); }),
             "angle.ransac_plane: 0 leaf points within 0.05 m of the stem axis, a plane needs 3");

@@ -75,8 +75,8 @@ TEST(AngleSkeleton, Errors) {
   Sample s;
   s.cloud.points = tb::test::leaf_strip(30.0, 0.1, 0.006, 0.1, 0.01, 0.002);
   EXPECT_EQ(message_of([&] { (void)builtin_registry().get("angle.skeleton").measure(s, {}); }),
-            "angle.skeleton: the leaf sample has no 'stem' part (its plant's stem points, which the pipeline "
-            "supplies): no stem axis");
+            "angle.skeleton: the leaf sample has no 'stem_axis' or 'stem' part (its plant's stem centre line or stem "
+            "points, which the pipeline supplies): no stem axis");
   SkeletonAngleOptions o;
   o.initial_length = 0.001;
   EXPECT_EQ(message_of([&] { (void)angle_skeleton(s.cloud.points, Line3{}, o); }),

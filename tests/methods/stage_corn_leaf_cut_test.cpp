@@ -1,11 +1,13 @@
-// seg.corn_leaf_cut (corn-tof 2.3.3, Alg. 2): a constructed plant of a stem
-// and four ribbon leaves in one vertical plane, two along the stem and two
-// merged into a V at its top, is cut into its four leaves (true labels
-// travel with the points); errors; synthetic V3 maize scored by the true
-// labels (leaves found, purity), measured and bounded loosely: the paper's
-// Alg. 3 second pass is not implemented.
+// seg.corn_leaf_cut (corn-tof 2.3.3, Alg. 2-3): a constructed plant of a
+// stem and four ribbon leaves in one vertical plane, two along the stem and
+// two merged into a V at its top, is cut into its four leaves (true labels
+// travel with the points); Alg. 3's second pass hands the part of one top
+// leaf that Alg. 2 gave the other back across the y-z view; errors;
+// synthetic V3 maize scored by the true labels (leaves found, purity),
+// measured and bounded loosely.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -40,6 +42,16 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 void ribbon(PointCloud& c, Vec3 base, double elev_deg, double len, double w, int label) {
   const Vec3 t(std::cos(elev_deg * kDeg), 0, std::sin(elev_deg * kDeg)), n(-t.z(), 0, t.x());
   for (double s = 0; s <= len; s += 0.001)
+    for (double v = -0.5 * w; v <= 0.5 * w + 1e-12; v += 0.001) {
+      c.points.push_back(base + s * t + v * n);
+      c.labels.push_back(label);
+    }
+}
+
+// A ribbon in the y-z plane (x = 0) from `base` at `elev` degrees above +y.
+void ribbon_yz(PointCloud& c, Vec3 base, double elev_deg, double s0, double s1, double w, int label) {
+  const Vec3 t(0, std::cos(elev_deg * kDeg), std::sin(elev_deg * kDeg)), n(0, -t.z(), t.y());
+  for (double s = s0; s <= s1 + 1e-12; s += 0.001)
     for (double v = -0.5 * w; v <= 0.5 * w + 1e-12; v += 0.001) {
       c.points.push_back(base + s * t + v * n);
       c.labels.push_back(label);
@@ -104,6 +116,57 @@ TEST(StageCornLeafCut, ConstructedPlantIsCutIntoItsFourLeaves) {
   EXPECT_GT(static_cast<double>(stem_hit) / total[organ::stem], 0.9);
 }
 
+// Alg. 3 on its own: seen along the widest direction (x) the two top leaves
+// overlap, and Alg. 2 gave leaf A the first 6 cm of leaf B. Across it (the
+// y-z view) A's cloud is a V with an upward concavity at the stem top: the
+// cut from the concavity to the stem top leaves B's stub as the piece nearer
+// the stem top, which moves to B; B's own cloud is one straight ribbon with
+// no concavity, so the reverse pass moves nothing.
+TEST(StageCornLeafCut, SecondPassHandsTheOtherLeafsStubBack) {
+  PointCloud c;
+  const Vec3 top(0, 0, 0.1);
+  // The leaves start 1 cm from the stem top: the stage gives the points
+  // within 1.5 e3 of the centre line to the stem.
+  ribbon_yz(c, top, 60, 0.01, 0.14, 0.016, organ::leaf(1));    // A, up and toward +y
+  ribbon_yz(c, top, 120, 0.01, 0.059, 0.016, organ::leaf(2));  // B's stub, in A's cloud
+  const std::size_t n_a = c.size();
+  ribbon_yz(c, top, 120, 0.06, 0.14, 0.016, organ::leaf(2));  // the rest of B
+  std::vector<std::size_t> a, b;
+  for (std::size_t i = 0; i < c.size(); ++i) (i < n_a ? a : b).push_back(i);
+  std::size_t stub = 0;
+  for (auto i : a) stub += c.labels[i] == organ::leaf(2);
+  const std::size_t moved = corn_leaf_second_pass(c.points, a, b, Vec3::UnitY(), top);
+  std::printf("[corn_leaf_cut] second pass: %zu of %zu stub points moved\n", moved, stub);
+  const auto share = [&](const std::vector<std::size_t>& idx, int label) {
+    std::size_t hit = 0;
+    for (auto i : idx) hit += c.labels[i] == label;
+    return static_cast<double>(hit) / static_cast<double>(idx.size());
+  };
+  // Stub points on the 3 px cut line stay with A; A's points that moved are
+  // those where the two arms overlap, within 2 cm of the stem top (the
+  // inner corner of the V lies 1.6 cm above it).
+  EXPECT_GT(share(a, organ::leaf(1)), 0.99);
+  EXPECT_GT(share(b, organ::leaf(2)), 0.99);
+  for (auto i : b)
+    if (c.labels[i] == organ::leaf(1)) EXPECT_LT((c.points[i] - top).norm(), 0.02) << i;
+  EXPECT_GT(static_cast<double>(moved), 0.9 * static_cast<double>(stub));
+  EXPECT_TRUE(std::is_sorted(b.begin(), b.end()));
+  EXPECT_EQ(a.size() + b.size(), c.size());
+  EXPECT_EQ(corn_leaf_second_pass(c.points, b, a, Vec3::UnitY(), top), 0u);
+}
+
+// The stage with and without the second pass on the constructed plant: its
+// leaves lie in one vertical plane, so the y-z views are edge-on lines with
+// no concavity and Alg. 3 changes nothing.
+TEST(StageCornLeafCut, SecondPassLeavesAPlanarPlantAlone) {
+  const PointCloud c = constructed_plant();
+  CornLeafCutOptions off;
+  off.second_pass = false;
+  const auto with = corn_leaf_cut(c.points), without = corn_leaf_cut(c.points, off);
+  EXPECT_EQ(with.moved_points, 0u);
+  EXPECT_EQ(with.leaves, without.leaves);
+}
+
 TEST(StageCornLeafCut, Errors) {
   Sample s;
   s.cloud.points = {Vec3::Zero(), Vec3::UnitX()};
@@ -141,9 +204,9 @@ TEST(StageCornLeafCut, SyntheticCornTofPlants) {
     }
     const int n = static_cast<int>(p.sample.model.leaves.size());
     std::printf("[corn_leaf_cut] %s: %zu predicted leaves, %d of %d true leaves found; %zu components, %zu cuts, %zu "
-                "stem points, %zu unassigned of %zu\n",
-                p.sample.id.c_str(), cut.leaves.size(), here, n, cut.components, cut.cuts, cut.stem.size(),
-                cut.unassigned, s.cloud.size());
+                "points moved by the second pass, %zu stem points, %zu unassigned of %zu\n",
+                p.sample.id.c_str(), cut.leaves.size(), here, n, cut.components, cut.cuts, cut.moved_points,
+                cut.stem.size(), cut.unassigned, s.cloud.size());
     found += here;
     total += n;
   }
@@ -175,9 +238,9 @@ TEST(StageCornLeafCut, SyntheticCornTofSr4000Scans) {
     }
     const int n = static_cast<int>(p.sample.model.leaves.size());
     std::printf("[corn_leaf_cut] %s SR4000: %zu predicted leaves, %d of %d true leaves found; %zu components, %zu "
-                "cuts, %zu stem points, %zu unassigned of %zu\n",
-                p.sample.id.c_str(), cut.leaves.size(), here, n, cut.components, cut.cuts, cut.stem.size(),
-                cut.unassigned, p.plant.size());
+                "cuts, %zu points moved by the second pass, %zu stem points, %zu unassigned of %zu\n",
+                p.sample.id.c_str(), cut.leaves.size(), here, n, cut.components, cut.cuts, cut.moved_points,
+                cut.stem.size(), cut.unassigned, p.plant.size());
     found += here;
     total += n;
   }
