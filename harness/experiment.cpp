@@ -631,7 +631,21 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
             predicted += pl.segmentation->leaves_predicted;
           }
         }
-        seg_rows += fmt::format("| {} | {}/{} | {} | {} |\n", value, found, truth, predicted, stopped);
+        // The registration's point RMS against the true poses after the
+        // plant's last registration step, median over plants.
+        std::map<std::string, double> last_rms;
+        for (const auto& st : pr.stages)
+          if (st.ok)
+            if (const auto it = st.report.values.find("point_rms"); it != st.report.values.end())
+              last_rms[st.plant_id] = it->second;  // stages are in step order per plant
+        std::vector<double> rms;
+        for (const auto& [id, v] : last_rms) rms.push_back(v);
+        std::sort(rms.begin(), rms.end());
+        const std::string rms_text =
+            rms.empty() ? "–"
+                        : fmt::format("{:.2f}", 1e3 * (rms.size() % 2 ? rms[rms.size() / 2]
+                                                                      : 0.5 * (rms[rms.size() / 2 - 1] + rms[rms.size() / 2])));
+        seg_rows += fmt::format("| {} | {}/{} | {} | {} | {} |\n", value, found, truth, predicted, stopped, rms_text);
         BootstrapOptions bo;
         bo.resamples = 0;
         bo.seed = e.seed;
@@ -707,8 +721,10 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
                         "[sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",
                         with, sw.name, sw.name);
       if (!seg_rows.empty())
-        md += fmt::format("\nThe whole pipeline per value. Leaves found of leaves true (all plants):\n\n| {} | leaves "
-                          "found / true | predicted | plants stopped |\n| ---: | ---: | ---: | ---: |\n{}",
+        md += fmt::format("\nThe whole pipeline per value. Leaves found of leaves true (all plants), and the point RMS "
+                          "against the true poses after the last registration step (median over plants; – without "
+                          "one):\n\n| {} | leaves found / true | predicted | plants stopped | registration point RMS mm "
+                          "|\n| ---: | ---: | ---: | ---: | ---: |\n{}",
                           sw.option, seg_rows);
     } else {
       md += fmt::format("\n## Sweep: {} against {}\n\n", sw.metric, sw.parameter);

@@ -116,14 +116,16 @@ const std::vector<Pipeline>& builtin_pipelines() {
       p.name = "corn-kinect";
       p.citation = {"corn-kinect", "Materials and Methods (1)-(3)"};
       p.summary = "10 Kinect v2 views on a turntable: registration (rig poses, then ICP), direct (box) and "
-                  "statistical filters, bounding-box simplification at 0.0078, region growing into leaves; then "
-                  "plant height, stalk axes, leaf area and perimeter";
+                  "statistical filters, bounding-box simplification at 0.0078, the stem as the points inside the "
+                  "stalk's fitted ellipse, region growing of the rest into leaves; then plant height, stalk axes, "
+                  "leaf area and perimeter";
       p.steps = {
           {"reg.turntable", {}, false, true},
-          {"reg.icp", {}, false, true},
+          {"reg.icp", {{"sequential", "false"}}, false, true},
           box_step(0.7, 0.252, 3),
           {"filter.statistical_outlier", {{"k", "30"}, {"alpha", "1"}}, false, false},
           {"filter.voxel", {{"spacing", "0.0078"}}, false, false},
+          {"seg.stem_ellipse", {}, false, false},
           {"seg.region_growing", {}, false, false},
       };
       p.measures = {{"height.extent", {}}, {"stem.ransac_ellipse", {}}, {"area.gpt_mesh", {}},
@@ -134,7 +136,12 @@ const std::vector<Pipeline>& builtin_pipelines() {
                    "into a ring; the statistical filter's k and alpha are not printed: k = 30, alpha = 1 (ours; with the "
                    "stage's per-view defaults, k = 10, alpha = 10, the flying pixels between the leaves and the wall "
                    "stayed and the extent read 40 cm high; with alpha = 1 it is within 3 % on three plants)",
-                   "the filters run on the merged cloud: per view they would need each view's own frame"};
+                   "the filters run on the merged cloud: per view they would need each view's own frame",
+                   "ICP aligns each view to all the others (sequential = false, ours): the paper does not say how "
+                   "its views were chained, and corn-tof's one-by-one scheme lets the early views' rotation drift "
+                   "into every later one",
+                   "the stem is every point inside the stalk ellipse grown by 2 mm, fitted on the section 2 cm above "
+                   "the plant's lowest point within 5 cm of the axis (seg.stem_ellipse's defaults, ours)"};
       v.push_back(std::move(p));
     }
     {

@@ -103,6 +103,9 @@ const OptionBinder<HeightExtentOptions>& extent_binder() {
     OptionBinder<HeightExtentOptions> o;
     o.option("use_stem", &HeightExtentOptions::use_stem, 0, 1, "",
              "stalk direction from the stem part when the sample has one", "ours");
+    o.option("with_stem", &HeightExtentOptions::with_stem, 0, 1, "",
+             "the plant is the cloud and the stem part (a stem segmentation takes the stem out of the cloud)",
+             "ours");
     o.option("lower_height", &HeightExtentOptions::lower_height, 0.0, 100.0, "m",
              "> 0: else PCA of the plant points this close to the lowest point; 0: the sample's z",
              "ours: on synthetic maize the lower plant is mostly leaf");
@@ -155,9 +158,14 @@ void register_height_corn(Registry& registry) {
     m.measure = [](const Sample& sample, const MethodCall& call) {
       const auto o = extent_binder().apply(kExtent, call.settings);
       require_z_up(sample, kExtent);
-      const auto& plant = sample.cloud.points;
-      if (plant.empty()) fail(fmt::format("{}: the plant cloud is empty", kExtent));
       const auto it = sample.parts.find(kPartStem);
+      std::vector<Vec3> joined;
+      if (o.with_stem && it != sample.parts.end() && !it->second.empty()) {
+        joined = sample.cloud.points;
+        joined.insert(joined.end(), it->second.points.begin(), it->second.points.end());
+      }
+      const std::span<const Vec3> plant = joined.empty() ? std::span<const Vec3>(sample.cloud.points) : joined;
+      if (plant.empty()) fail(fmt::format("{}: the plant cloud is empty", kExtent));
       std::vector<Vec3> lower;
       std::span<const Vec3> axis_points;
       const bool stem = o.use_stem && it != sample.parts.end() && it->second.size() >= 3;

@@ -27,7 +27,12 @@
 //       degrees and the extent was off by 3-12 %); "turned along z" is a
 //       projection on that direction; the
 //       pot: points within cut_height of the lowest point along the stalk
-//       are dropped (0: the cloud is the plant already, the default).
+//       are dropped (0: the cloud is the plant already, the default);
+//   height.extent's plant: the cloud and the stem part (with_stem): a stem
+//       segmentation that takes the stem out of the cloud (seg.stem_ellipse,
+//       seg.stem_don) leaves the leaves there, and the stalk's foot is the
+//       plant's bottom (a part that is a subset of the cloud, as
+//       seg.corn_leaf_cut's, changes nothing).
 //
 // Preconditions: z up; height.stem at least two leaves. Throws tb::Error
 // naming the method and the value otherwise. Deterministic, O(n).
@@ -63,6 +68,7 @@ struct StemHeightResult {
 
 struct HeightExtentOptions {
   bool use_stem = true;       // the stem part gives the stalk direction when present (ours)
+  bool with_stem = true;      // the plant is the cloud and the stem part (ours)
   double lower_height = 0.0;  // m, > 0: else PCA of the plant points this close to the bottom; 0: z, [0, 100] (ours)
   double cut_height = 0.0;    // m, drop points this close to the bottom along the stalk (the pot), [0, 100] (ours)
 };

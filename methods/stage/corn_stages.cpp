@@ -1,10 +1,16 @@
-// Registration of the corn-tof slice / ellipse stem and leaf cutting stages:
-// seg.corn_leaf_cut (2.3.3, Alg. 2), in its own header/source pair.
+// Registration of the maize stages, each in its own header/source pair:
+// corn-tof's slice / ellipse stem and leaf cutting, seg.corn_leaf_cut
+// (2.3.3, Alg. 2-3); corn-kinect's stalk ellipse stem segmentation,
+// seg.stem_ellipse.
 #include "methods/stage.hpp"
 #include "methods/stage/corn_leaf_cut.hpp"
+#include "methods/stage/stem_ellipse.hpp"
 
 namespace tb {
 
-void register_corn_stages(StageRegistry& registry) { register_seg_corn_leaf_cut(registry); }
+void register_corn_stages(StageRegistry& registry) {
+  register_seg_corn_leaf_cut(registry);
+  register_seg_stem_ellipse(registry);
+}
 
 }  // namespace tb

@@ -271,18 +271,45 @@ MultiViewIcpReport register_views_icp(const std::vector<ScanView>& views, const 
   rep.iterations.assign(n, 0);
   rep.rms.assign(n, 0.0);
   if (n < 2) return rep;
+  const auto region_of = [&](std::size_t v, const Eigen::Isometry3d& pose) {
+    std::vector<Vec3> out;
+    for (const auto& p : views[v].cloud.points) {
+      const Vec3 q = pose * p;
+      if (o.region.contains(q)) out.push_back(q);
+    }
+    return out;
+  };
+  const auto subsample = [&](const std::vector<Vec3>& pts) {
+    std::vector<Vec3> source;
+    const std::size_t stride = std::max<std::size_t>(1, (pts.size() + o.max_source_points - 1) / o.max_source_points);
+    for (std::size_t k = 0; k < pts.size(); k += stride) source.push_back(pts[k]);
+    return source;
+  };
+  if (o.sequential) {
+    // corn-tof 2.1.4: target = view 0, then each view aligned to the
+    // accumulated target and added to it.
+    std::vector<Vec3> model = region_of(0, rep.poses[0]);
+    for (std::size_t v = 1; v < n; ++v) {
+      const IcpTarget target(model);
+      const IcpResult r = icp_point_to_point(subsample(region_of(v, rep.poses[v])), target, o.icp,
+                                             Eigen::Isometry3d::Identity(), -1, kIcpId);
+      rep.iterations[v] = r.iterations;
+      rep.rms[v] = r.rms;
+      if (r.correspondences < o.icp.min_correspondences) ++rep.unregistered;
+      else rep.poses[v] = r.transform * rep.poses[v];
+      const auto added = region_of(v, rep.poses[v]);
+      model.insert(model.end(), added.begin(), added.end());
+    }
+    rep.rounds = 1;
+    return rep;
+  }
   // In the small-motion limit, scaling each view's correction by (N-1)/N
   // puts every view on the others' mean pose in one round; unscaled, two
   // views would swap places and three would overshoot by half.
   const double relax = static_cast<double>(n - 1) / static_cast<double>(n);
   for (int round = 0; round < o.rounds; ++round) {
     std::vector<std::vector<Vec3>> moved(n);
-    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t v) {
-      for (const auto& p : views[v].cloud.points) {
-        const Vec3 q = rep.poses[v] * p;
-        if (o.region.contains(q)) moved[v].push_back(q);
-      }
-    });
+    tbb::parallel_for(std::size_t{0}, n, [&](std::size_t v) { moved[v] = region_of(v, rep.poses[v]); });
     std::vector<Vec3> all;
     std::vector<int> group;
     for (std::size_t v = 0; v < n; ++v) {
@@ -295,11 +322,7 @@ MultiViewIcpReport register_views_icp(const std::vector<ScanView>& views, const 
     std::size_t unregistered = 0;
     std::vector<char> failed(n, 0);
     tbb::parallel_for(std::size_t{0}, n, [&](std::size_t v) {
-      const auto& pts = moved[v];
-      std::vector<Vec3> source;
-      const std::size_t stride = std::max<std::size_t>(1, (pts.size() + o.max_source_points - 1) / o.max_source_points);
-      for (std::size_t k = 0; k < pts.size(); k += stride) source.push_back(pts[k]);
-      const IcpResult r = icp_point_to_point(source, target, o.icp, Eigen::Isometry3d::Identity(), static_cast<int>(v),
+      const IcpResult r = icp_point_to_point(subsample(moved[v]), target, o.icp, Eigen::Isometry3d::Identity(), static_cast<int>(v),
                                              kIcpId);
       rep.iterations[v] += r.iterations;
       rep.rms[v] = r.rms;
@@ -452,6 +475,7 @@ struct IcpStageOptions {
   double icp_z_max = 2.0;               // m (ours)
   int rounds = 3;                       // (ours)
   int max_source_points = 20000;        // per view (ours)
+  bool sequential = true;               // corn-tof 2.1.4
   double crop_radius = 0.0;             // m, merge crop as reg.turntable's (ours)
   double crop_z_min = -1e3;
   double crop_z_max = 1e3;
@@ -496,8 +520,11 @@ const OptionBinder<IcpStageOptions>& icp_binder() {
              "ours: the floor below the table top stays out");
     o.option("icp_z_max", &IcpStageOptions::icp_z_max, -1e3, 1e3, "m", "only points at or below this z take part",
              "ours");
+    o.option("sequential", &IcpStageOptions::sequential, 0, 1, "",
+             "views added one by one, each aligned to the views before it; false: each against all the others",
+             "corn-tof 2.1.4 (false: ours)");
     o.option("rounds", &IcpStageOptions::rounds, 1, 100, "count",
-             "rounds of every view against the merge of the others", "ours");
+             "rounds of every view against the merge of the others (sequential = false)", "ours");
     o.option("max_source_points", &IcpStageOptions::max_source_points, 3, 1e9, "count",
              "points of each view moved onto the others (every k-th)", "ours: cost");
     crop_options(o);
@@ -550,7 +577,8 @@ void register_reg_icp(StageRegistry& registry) {
   Stage s;
   s.id = kIcpId;
   s.citation = {"corn-tof", "2.1.4, 3.1"};
-  s.summary = "turntable poses refined by point-to-point ICP, each view against the merge of the others, then merged";
+  s.summary = "turntable poses refined by point-to-point ICP, views added one by one to the growing model (or each "
+              "against all the others), then merged";
   s.options = icp_binder().specs();
   s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
     const IcpStageOptions o = icp_binder().apply(kIcpId, call.settings);
@@ -564,6 +592,7 @@ void register_reg_icp(StageRegistry& registry) {
     mo.icp.max_correspondence = o.max_correspondence;
     mo.region = {o.icp_radius, o.icp_z_min, o.icp_z_max};
     mo.rounds = o.rounds;
+    mo.sequential = o.sequential;
     mo.max_source_points = static_cast<std::size_t>(o.max_source_points);
     const auto before = reported_poses(sample.views);
     const MultiViewIcpReport rep = register_views_icp(sample.views, before, mo);
@@ -574,14 +603,17 @@ void register_reg_icp(StageRegistry& registry) {
     val["views"] = static_cast<double>(sample.views.size());
     val["points"] = static_cast<double>(sample.cloud.size());
     val["rounds"] = rep.rounds;
+    val["sequential"] = o.sequential ? 1.0 : 0.0;
     val["unregistered_views"] = static_cast<double>(rep.unregistered);
     double iters = 0.0, rms2 = 0.0;
     for (std::size_t v = 0; v < rep.iterations.size(); ++v) iters += rep.iterations[v], rms2 += rep.rms[v] * rep.rms[v];
     val["iterations_mean"] = rep.iterations.empty() ? 0.0 : iters / static_cast<double>(rep.iterations.size());
     val["pair_rms"] = rep.rms.empty() ? 0.0 : std::sqrt(rms2 / static_cast<double>(rep.rms.size()));
-    std::string note = fmt::format("{}: {} views, {} rounds, {:.1f} iterations per view, pair RMS {:.5f} m, {} points",
-                                   kIcpId, sample.views.size(), rep.rounds, val["iterations_mean"], val["pair_rms"],
-                                   sample.cloud.size());
+    std::string note = fmt::format("{}: {} views, {}, {:.1f} iterations per view, pair RMS {:.5f} m, {} points",
+                                   kIcpId, sample.views.size(),
+                                   o.sequential ? std::string("one by one onto the views before (corn-tof)")
+                                                : fmt::format("{} rounds against all the others", rep.rounds),
+                                   val["iterations_mean"], val["pair_rms"], sample.cloud.size());
     if (rep.unregistered) note += fmt::format(", {} views kept their pose (too few pairs)", rep.unregistered);
     const auto r0 = registration_residual(sample.views, before, crop);
     const auto r1 = registration_residual(sample.views, rep.poses, crop);

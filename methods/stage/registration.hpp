@@ -30,15 +30,17 @@
 // puts it). Exact poses give zeros exactly.
 //
 // Where the papers are silent (ours):
-//   scheme: corn-tof adds views one by one to the growing model (target =
-//       view 0, then each view aligned to the accumulated target). We align
-//       each view to the merge of all the others, every view at once from the
-//       previous round's poses, for `rounds` rounds. Why: the sequential
-//       scheme keeps view 0's pose error for the whole model and carries
-//       each early view's residual into every later one; against all the
-//       others the errors of N independent reported poses average out
-//       (the model drifts by about 1/sqrt(N) of one view's error instead of
-//       one view's), no view is privileged, and the views run in parallel
+//   scheme: corn-tof 2.1.4 adds views one by one to the growing model:
+//       the target is view 0 (at its reported pose), then each view in turn
+//       is aligned to the accumulated target and added to it (sequential =
+//       true, the default). The alternative (sequential = false, ours)
+//       aligns each view to the merge of all the others, every view at once
+//       from the previous round's poses, for `rounds` rounds: the
+//       sequential scheme keeps view 0's pose error for the whole model and
+//       carries each early view's residual into every later one; against
+//       all the others the errors of N independent reported poses average
+//       out (the model drifts by about 1/sqrt(N) of one view's error instead
+//       of one view's), no view is privileged, and the views run in parallel
 //       (TBB) while staying deterministic (each view reads only the previous
 //       round's poses).
 //   max correspondence distance 0.02 m: pairs farther apart are not matched.
@@ -66,6 +68,12 @@
 // on constructed boxes and to 11.5 mm on a synthetic lettuce; finer
 // epsilons (0.01 deg, 0.01 mm) and six rounds to 6.9 mm on the boxes. PCL's
 // IterativeClosestPoint gives the same pair results to its float rounding.
+// The sequential scheme drifts: each view's small pair error is passed on
+// to every later view, about the table's axis, where the pot and table
+// constrain nothing. Boxes (1 deg, 5 mm per view): rotation RMS 1.0 ->
+// 3.1 deg (all-others: down); a synthetic lettuce (18 views, 0.5 deg,
+// 2 mm): 0.5 -> 1.6 deg (all-others: 0.49); corn-tof's 72 SR4000 views:
+// 0.5 -> 5-7.5 deg (results/corn-tof-pipeline).
 //   merge crop: crop_radius > 0 keeps only the merged points inside that
 //       cylinder and z range (default: keep everything, as the views are).
 //
@@ -178,8 +186,9 @@ struct IcpResult {
 struct MultiViewIcpOptions {
   IcpOptions icp;
   TurntableRegion region{0.4, -0.01, 2.0};  // points that take part (ours, see above)
-  int rounds = 3;                           // [1, 100] (ours)
+  int rounds = 3;                           // [1, 100] (ours; the all-others scheme only)
   std::size_t max_source_points = 20000;    // per view (ours)
+  bool sequential = true;                   // corn-tof 2.1.4's one-by-one scheme; false: all-others (ours)
 };
 
 struct MultiViewIcpReport {
@@ -190,8 +199,9 @@ struct MultiViewIcpReport {
   std::size_t unregistered = 0;          // views left at their pose (too few pairs)
 };
 
-// Refines `initial` (one pose per view) by aligning each view to the merge
-// of the others (see the scheme above).
+// Refines `initial` (one pose per view): sequentially, each view against
+// the views before it, or each against the merge of the others (see the
+// scheme above).
 [[nodiscard]] MultiViewIcpReport register_views_icp(const std::vector<ScanView>& views,
                                                     const std::vector<Eigen::Isometry3d>& initial,
                                                     const MultiViewIcpOptions& options = {});

@@ -1,7 +1,8 @@
 # corn-tof Tables 1-3 from raw simulated SR4000 views: the paper's whole
 # pipeline (run --pipeline corn-tof: per-view statistical filter k = 10,
 # alpha = 10; turntable rotation by the acquisition angle; ICP m = 100,
-# r = 0.256 deg, t = 0.0003 m; merged statistical filter k = 30, alpha =
+# r = 0.256 deg, t = 0.0003 m, views added one by one to the model grown
+# from view 0 (2.1.4); merged statistical filter k = 30, alpha =
 # 0.05; slice / ellipse stem; leaf cutting; MLS per leaf; then the stem,
 # height, leaf and angle methods) on the corn-tof-v3 preset's 5 V3 plants,
 # 72 views at 5 deg. Table 3's figures beside ours (its "R²" is the squared
@@ -33,3 +34,7 @@ published:
     methods: {stem_major_axis: stem.slice_ellipse, stem_minor_axis: stem.slice_ellipse, stem_height: height.stem,
               leaf_area: area.boundary_polygon, leaf_length: lw.boundary_polygon,
               leaf_angle_plane_fit: angle.ransac_plane, leaf_angle_skeleton: angle.skeleton}
+# The ICP scheme: corn-tof's one by one (sequential, the main run) against
+# each view aligned to all the others (ours).
+sweeps:
+  - {name: icp_scheme, parameter: option, method: reg.icp, option: sequential, values: [0, 1], metric: mape}

@@ -14,8 +14,11 @@
 //   angle.skeleton on the same strip (kNN graph + Dijkstra; no PCL
 //       equivalent);
 //   height.stem and height.extent (O(n) passes) on a plant of n points;
-//   seg.corn_leaf_cut on the constructed four-leaf plant and on a synthetic
-//       V3 maize scan (ideal sensor), at their own sizes.
+//   seg.corn_leaf_cut on a synthetic V3 maize scan (ideal sensor), with
+//       and without Alg. 3's second pass (Arg 1 / 0);
+//   seg.stem_ellipse on a synthetic corn-kinect Kinect v2 scan, beside the
+//       PCL equivalent of its steps (RANSAC circle of the same section, then
+//       the points within the circle's radius plus the inlier distance).
 #include <benchmark/benchmark.h>
 
 #include <pcl/ModelCoefficients.h>
@@ -28,6 +31,7 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <Eigen/Dense>
@@ -37,6 +41,7 @@
 #include "methods/angle/skeleton.hpp"
 #include "methods/height/corn_height.hpp"
 #include "methods/stage/corn_leaf_cut.hpp"
+#include "methods/stage/stem_ellipse.hpp"
 #include "methods/stem/stem_ransac_ellipse.hpp"
 #include "methods/stem/stem_slice_ellipse.hpp"
 #include "synthetic/presets.hpp"
@@ -215,7 +220,56 @@ void BM_seg_corn_leaf_cut_synthetic(benchmark::State& state) {
     }
     return s.scan.subset(keep);
   }();
-  for (auto _ : state) benchmark::DoNotOptimize(tb::corn_leaf_cut(plant.points).leaves.size());
+  tb::CornLeafCutOptions o;
+  o.second_pass = state.range(0) != 0;
+  for (auto _ : state) benchmark::DoNotOptimize(tb::corn_leaf_cut(plant.points, o).leaves.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(plant.size()));
+}
+
+const tb::PointCloud& corn_kinect_plant() {
+  static const tb::PointCloud plant = [] {
+    tb::SampleOptions o;
+    o.sensor = tb::SensorKind::KinectV2;
+    const auto s = tb::make_sample(tb::find_preset("corn-kinect"), 0, 1, o);
+    std::vector<std::size_t> keep;
+    for (std::size_t i = 0; i < s.scan.size(); ++i) {
+      const int l = s.scan.labels[i];
+      if (l == tb::organ::stem || tb::organ::is_leaf(l) || l == tb::organ::petiole) keep.push_back(i);
+    }
+    return s.scan.subset(keep);
+  }();
+  return plant;
+}
+
+void BM_seg_stem_ellipse_synthetic(benchmark::State& state) {
+  const auto& plant = corn_kinect_plant();
+  for (auto _ : state) benchmark::DoNotOptimize(tb::stem_ellipse_segmentation(plant.points, {}, 1).stem.size());
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(plant.size()));
+}
+
+void BM_pcl_circle_stem_synthetic(benchmark::State& state) {
+  const auto& plant = corn_kinect_plant();
+  pcl::PointCloud<pcl::PointXYZ>::Ptr all(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : plant.points) all->push_back(pcl::PointXYZ(float(p.x()), float(p.y()), float(p.z())));
+  for (auto _ : state) {
+    float base = std::numeric_limits<float>::infinity();
+    for (const auto& p : *all) base = std::min(base, p.z);
+    pcl::PointCloud<pcl::PointXYZ>::Ptr section(new pcl::PointCloud<pcl::PointXYZ>);
+    for (const auto& p : *all)
+      if (std::abs(p.z - (base + 0.02f)) <= 0.005f && std::hypot(p.x, p.y) <= 0.05f)
+        section->push_back(pcl::PointXYZ(p.x, p.y, 0.0f));
+    pcl::SampleConsensusModelCircle2D<pcl::PointXYZ>::Ptr model(
+        new pcl::SampleConsensusModelCircle2D<pcl::PointXYZ>(section));
+    pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model, 0.002);
+    ransac.setMaxIterations(2000);
+    ransac.computeModel();
+    Eigen::VectorXf c;
+    ransac.getModelCoefficients(c);
+    std::size_t inside = 0;
+    if (c.size() == 3)
+      for (const auto& p : *all) inside += std::hypot(p.x - c[0], p.y - c[1]) <= c[2] + 0.002f;
+    benchmark::DoNotOptimize(inside);
+  }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(plant.size()));
 }
 
@@ -229,4 +283,6 @@ BENCHMARK(BM_angle_ransac_plane)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Uni
 BENCHMARK(BM_pcl_sac_plane)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_angle_skeleton)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_height_stem_and_extent)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_seg_corn_leaf_cut_synthetic)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_seg_corn_leaf_cut_synthetic)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_seg_stem_ellipse_synthetic)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_pcl_circle_stem_synthetic)->Unit(benchmark::kMillisecond);

@@ -159,7 +159,9 @@ TEST(Experiment, RawViewExperimentReportsTheRegistrationResidual) {
   tb::test::TempDir d;
   const auto file = write(d, "v.yaml",
                           "name: views\npreset: lettuce-kinect\ncount: 1\nseed: 1\npipeline: lettuce-kinect\nbootstrap: 20\n"
-                          "write_views: true\npose_rotation_error_deg: 0.5\npose_translation_error: 0.002\n");
+                          "write_views: true\npose_rotation_error_deg: 0.5\npose_translation_error: 0.002\n"
+                          "sweeps:\n  - {name: crop, parameter: option, method: reg.turntable, option: crop_radius, "
+                          "values: [0]}\n");
   const std::string md = run_experiment(read_experiment(file), d.path() / "out", {});
   EXPECT_NE(md.find("- raw views synthesised; the rig's reported view poses err by 0.5 ° and 2 mm per view"),
             std::string::npos)
@@ -167,6 +169,15 @@ TEST(Experiment, RawViewExperimentReportsTheRegistrationResidual) {
   EXPECT_NE(md.find("## Registration residual against the true poses"), std::string::npos) << md;
   EXPECT_NE(md.find("| lettuce-kinect_0001 | 1 reg.turntable | 18 | 0.500 | 0.500 | 2.00 | 2.00 |"), std::string::npos)
       << md;
+  // A sweep of the pipeline shows the registration's point RMS per value:
+  // the same as the main run's (crop_radius 0 is the default).
+  const auto row = md.find("| lettuce-kinect_0001 | 1 reg.turntable | 18 |");
+  ASSERT_NE(row, std::string::npos);
+  const auto line = md.substr(row, md.find('\n', row) - row);
+  const std::string main_rms = line.substr(line.rfind("| ", line.size() - 3) + 2, std::string::npos);
+  EXPECT_NE(md.find("registration point RMS mm"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0 | 0/0 | 0 | 0 | " + main_rms.substr(0, main_rms.find(' '))), std::string::npos)
+      << main_rms << "\n" << md;
 }
 
 // A pipeline experiment: stage settings, a published table without a method

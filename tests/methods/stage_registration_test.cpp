@@ -153,6 +153,7 @@ TEST(StageRegistration, TurntableKeepsThePerturbationAndReportsItExactly) {
 }
 
 TEST(StageRegistration, IcpReducesThePerturbationOfBoxes) {
+  // Each view against all the others (sequential = false, ours).
   // Point-to-point ICP on depth-grid samples of planar faces converges
   // slowly: with the paper's epsilons (an update below 0.256 deg and 0.3 mm
   // ends a view's ICP) three rounds remove about a quarter of the points'
@@ -161,19 +162,46 @@ TEST(StageRegistration, IcpReducesThePerturbationOfBoxes) {
   // (OurIcpAgreesWithPclOnAViewPair).
   Sample s = boxes_sample(1.0, 0.005);
   Sample fine = s;
-  const auto r = run("reg.icp", s);
+  const auto r = run("reg.icp", s, {{"sequential", "false"}});
   EXPECT_NEAR(r.values.at("rotation_rms_deg_before"), 1.0, 1e-9);
   EXPECT_NEAR(r.values.at("translation_rms_before"), 0.005, 1e-12);
   EXPECT_NEAR(r.values.at("point_rms_before"), 0.0129, 0.0005);
   EXPECT_LT(r.values.at("point_rms"), 0.85 * r.values.at("point_rms_before"));
   EXPECT_LT(r.values.at("pair_rms"), 0.004);
   EXPECT_EQ(r.values.at("unregistered_views"), 0.0);
-  const auto f = run("reg.icp", fine, {{"rotation_epsilon_deg", "0.01"}, {"translation_epsilon", "0.00001"}, {"rounds", "6"}});
+  const auto f = run("reg.icp", fine,
+                     {{"sequential", "false"}, {"rotation_epsilon_deg", "0.01"}, {"translation_epsilon", "0.00001"},
+                      {"rounds", "6"}});
   EXPECT_LT(f.values.at("point_rms"), 0.6 * f.values.at("point_rms_before"));
   // The refined poses are kept in the views, and the merge used them.
   for (std::size_t v = 0; v < s.views.size(); ++v)
     EXPECT_TRUE(s.cloud.points.empty() || !s.views[v].reported_pose.isApprox(*s.views[v].true_pose, 1e-12));
   EXPECT_TRUE(s.cloud.points.front().isApprox(s.views[0].reported_pose * s.views[0].cloud.points.front(), 1e-12));
+}
+
+// corn-tof 2.1.4's scheme (the default): view 0 is the first target and
+// keeps its reported pose exactly; each later view is aligned to the views
+// before it. Measured on the boxes (1 deg, 5 mm per view): point RMS 12.9
+// -> 12.4 mm, pair RMS 4.6 mm, but the rotation RMS grows from 1.0 to 3.1
+// deg: early views, aligned to little overlap, turn about the table's axis
+// and every later view follows them (the all-others scheme: 12.9 -> 9.7 mm,
+// IcpReducesThePerturbationOfBoxes).
+TEST(StageRegistration, SequentialIcpKeepsViewZeroAndAlignsTheRest) {
+  Sample s = boxes_sample(1.0, 0.005);
+  const Eigen::Isometry3d first = s.views[0].reported_pose;
+  const auto r = run("reg.icp", s);
+  std::printf("[registration] sequential ICP on boxes: point RMS %.2f -> %.2f mm, rotation RMS %.3f -> %.3f deg, "
+              "pair RMS %.2f mm\n",
+              1e3 * r.values.at("point_rms_before"), 1e3 * r.values.at("point_rms"),
+              r.values.at("rotation_rms_deg_before"), r.values.at("rotation_rms_deg"), 1e3 * r.values.at("pair_rms"));
+  EXPECT_EQ(r.values.at("sequential"), 1.0);
+  EXPECT_EQ(r.values.at("rounds"), 1.0);
+  EXPECT_TRUE(s.views[0].reported_pose.isApprox(first, 0.0));
+  for (std::size_t v = 1; v < s.views.size(); ++v) EXPECT_FALSE(s.views[v].reported_pose.isApprox(first, 1e-9)) << v;
+  EXPECT_LT(r.values.at("point_rms"), r.values.at("point_rms_before"));
+  EXPECT_LT(r.values.at("pair_rms"), 0.5 * r.values.at("point_rms_before"));  // the views agree with each other
+  EXPECT_GT(r.values.at("rotation_rms_deg"), r.values.at("rotation_rms_deg_before"));  // the drift (finding)
+  EXPECT_EQ(r.values.at("unregistered_views"), 0.0);
 }
 
 TEST(StageRegistration, IcpIsDeterministic) {
@@ -202,7 +230,9 @@ TEST(StageRegistration, IcpOnASyntheticLettuce) {
   Sample s = sample_from(scan_turntable(plant.scene, rig, o), "lettuce");
   Sample t = s;
   const auto before = run("reg.turntable", t, {{"crop_radius", "0.4"}, {"crop_z_min", "-0.01"}, {"crop_z_max", "2"}});
-  const auto r = run("reg.icp", s, {{"crop_radius", "0.4"}, {"crop_z_min", "-0.01"}, {"crop_z_max", "2"}});
+  const auto r = run("reg.icp", s,
+                     {{"sequential", "false"}, {"crop_radius", "0.4"}, {"crop_z_min", "-0.01"}, {"crop_z_max", "2"}});
+  // Each view against all the others (ours).
   // Measured: point RMS 12.9 -> 11.5 mm, rotation RMS 1.0 -> 0.85 deg with
   // the paper's epsilons (translucent leaves' deep returns and the
   // symmetric pot and table weigh against it; see the boxes above).

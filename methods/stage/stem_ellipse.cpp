@@ -1,0 +1,113 @@
+#include "methods/stage/stem_ellipse.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+
+#include "core/error.hpp"
+#include "methods/stage.hpp"
+
+namespace tb {
+namespace {
+
+constexpr const char* kId = "seg.stem_ellipse";
+
+void check(const StemEllipseOptions& o) {
+  if (!(o.section_height >= 0.0 && o.section_height <= 10.0))
+    fail(fmt::format("{}: section_height must lie in [0, 10] m, got {}", kId, o.section_height));
+  if (!(o.section_half_thickness >= 1e-5 && o.section_half_thickness <= 1.0))
+    fail(fmt::format("{}: section_half_thickness must lie in [1e-5, 1] m, got {}", kId, o.section_half_thickness));
+  if (!(o.inlier_distance > 0.0 && o.inlier_distance <= 1.0))
+    fail(fmt::format("{}: inlier_distance must lie in (0, 1] m, got {}", kId, o.inlier_distance));
+  if (o.max_fits < 1) fail(fmt::format("{}: max_fits must be >= 1, got {}", kId, o.max_fits));
+  if (!(o.section_radius >= 0.0 && o.section_radius <= 10.0))
+    fail(fmt::format("{}: section_radius must lie in [0, 10] m, got {}", kId, o.section_radius));
+}
+
+}  // namespace
+
+StemEllipseSegmentation stem_ellipse_segmentation(std::span<const Vec3> plant, const StemEllipseOptions& o,
+                                                  std::uint64_t seed) {
+  check(o);
+  if (plant.empty()) fail(fmt::format("{}: the plant cloud is empty", kId));
+  double base = std::numeric_limits<double>::infinity();
+  for (const auto& p : plant) base = std::min(base, p.z());
+  const double zc = base + o.section_height;
+  std::vector<Eigen::Vector2d> xy;
+  for (const auto& p : plant)
+    if (std::abs(p.z() - zc) <= o.section_half_thickness &&
+        (o.section_radius <= 0.0 || std::hypot(p.x(), p.y()) <= o.section_radius))
+      xy.emplace_back(p.x(), p.y());
+  if (xy.size() < 6)
+    fail(fmt::format("{}: {} points within {} m of z = {:.4f} m ({} m above the lowest point) and {} m of the z axis, "
+                     "an ellipse fit needs 6",
+                     kId, xy.size(), o.section_half_thickness, zc, o.section_height, o.section_radius));
+  StemEllipseSegmentation out;
+  out.fit = ransac_ellipse_2d(xy, o.fit(), seed);
+  out.fit.section_z = zc;
+  Ellipse2 grown = out.fit.ellipse;
+  grown.major += 2.0 * o.inlier_distance;
+  grown.minor += 2.0 * o.inlier_distance;
+  for (std::size_t i = 0; i < plant.size(); ++i)
+    (grown.contains(plant[i].head<2>()) ? out.stem : out.rest).push_back(i);
+  return out;
+}
+
+namespace {
+
+const OptionBinder<StemEllipseOptions>& binder() {
+  static const OptionBinder<StemEllipseOptions> b = [] {
+    OptionBinder<StemEllipseOptions> o;
+    o.option("section_height", &StemEllipseOptions::section_height, 0.0, 10.0, "m",
+             "height of the stalk section above the plant's lowest point", "ours: as stem.ransac_ellipse");
+    o.option("section_half_thickness", &StemEllipseOptions::section_half_thickness, 1e-5, 1.0, "m",
+             "half the thickness of the stalk section", "ours: as stem.ransac_ellipse");
+    o.option("inlier_distance", &StemEllipseOptions::inlier_distance, 1e-9, 1.0, "m",
+             "a point this close to the ellipse is a standard point; the stem is the ellipse grown by it",
+             "ours: corn-kinect's 'set threshold' is not printed");
+    o.option("max_fits", &StemEllipseOptions::max_fits, 1, 1e7, "count", "most six-point groups (the paper: all n / 6)",
+             "ours: as stem.ransac_ellipse");
+    o.option("section_radius", &StemEllipseOptions::section_radius, 0.0, 10.0, "m",
+             "section points this close to the z axis (the stalk's line); 0 = all",
+             "ours: corn-kinect moves the stalk onto z; keeps drooping leaf tips out of the fit");
+    return o;
+  }();
+  return b;
+}
+
+}  // namespace
+
+void register_seg_stem_ellipse(StageRegistry& registry) {
+  Stage s;
+  s.id = kId;
+  s.citation = {"corn-kinect", "(1) Ellipse fitting of corn stalk, Fig. 7(b)"};
+  s.summary = "six-point least-squares conics on the stalk section; the plant points inside the best ellipse are the "
+              "stem (part stem), the rest stay for the leaves";
+  s.options = binder().specs();
+  s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
+    const StemEllipseOptions o = binder().apply(kId, call.settings);
+    if ((sample.frame.up - Vec3::UnitZ()).norm() > 1e-9)
+      fail(fmt::format("{}: needs the stalk along z (z up); the sample's up is ({}, {}, {})", kId, sample.frame.up.x(),
+                       sample.frame.up.y(), sample.frame.up.z()));
+    const StemEllipseSegmentation r = stem_ellipse_segmentation(sample.cloud.points, o, call.seed);
+    sample.parts[kPartStem] = sample.cloud.subset(r.stem);
+    sample.cloud = sample.cloud.subset(r.rest);
+    auto& v = report.values;
+    v["stem_points"] = static_cast<double>(r.stem.size());
+    v["leaf_points"] = static_cast<double>(r.rest.size());
+    v["section_points"] = static_cast<double>(r.fit.section_points);
+    v["inliers"] = static_cast<double>(r.fit.inliers);
+    v["major_axis"] = r.fit.ellipse.major;
+    v["minor_axis"] = r.fit.ellipse.minor;
+    v["section_z"] = r.fit.section_z;
+    report.notes.push_back(fmt::format(
+        "{}: stalk ellipse {:.1f} x {:.1f} mm at ({:.4f}, {:.4f}) m from {} section points at z = {:.4f} m ({} "
+        "standard points); {} stem points, {} left for the leaves",
+        kId, r.fit.ellipse.major * 1e3, r.fit.ellipse.minor * 1e3, r.fit.ellipse.centre.x(), r.fit.ellipse.centre.y(),
+        r.fit.section_points, r.fit.section_z, r.fit.inliers, r.stem.size(), r.rest.size()));
+  };
+  registry.add(std::move(s));
+}
+
+}  // namespace tb

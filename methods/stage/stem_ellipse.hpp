@@ -1,0 +1,68 @@
+// seg.stem_ellipse: corn-kinect's stem segmentation ("(1) Ellipse fitting
+// of corn stalk", Fig. 7(b)). After the direct filter has left the plant
+// with its stalk along z, the stalk's cross-section is fitted with the
+// paper's six-point least-squares conics (the best of disjoint six-point
+// groups by the number of "standard points" within a distance;
+// ransac_ellipse_2d of stem.ransac_ellipse), and "the point cloud of the
+// corn plant inside the ellipse is extracted": the points whose (x, y) lie
+// inside the ellipse become the part "stem" (kPartStem), at every height,
+// and the cloud keeps the rest for the region growing into leaves.
+//
+// Where the paper is silent (ours):
+//   the cross-section: the points within section_half_thickness (0.005 m)
+//       of section_height (0.02 m) above the plant's lowest point, as
+//       stem.ransac_ellipse takes it, and within section_radius (0.05 m)
+//       of the z axis (the paper first moves the stalk onto the z axis;
+//       the limit keeps drooping leaf tips at that height out of the fit;
+//       0 = no limit);
+//   inside: within the ellipse grown by inlier_distance on both semi-axes
+//       (a stalk surface point lies up to that far outside the fit);
+//   the fit's options (inlier distance 0.002 m, at most 2000 groups, no
+//       refit) are stem.ransac_ellipse's.
+//
+// Preconditions: z up; at least 6 section points. Throws tb::Error naming
+// seg.stem_ellipse and the value otherwise. Deterministic given the seed.
+// Cost O(min(n_s / 6, max_fits) n_s) for n_s section points, plus O(n).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/geometry.hpp"
+#include "methods/stem/stem_ransac_ellipse.hpp"
+
+namespace tb {
+
+class StageRegistry;
+
+struct StemEllipseOptions {
+  // As stem.ransac_ellipse's (RansacEllipseOptions), all ours.
+  double section_height = 0.02;          // m above the lowest point, [0, 10]
+  double section_half_thickness = 0.005; // m, [1e-5, 1]
+  double inlier_distance = 0.002;        // m, (0, 1]
+  int max_fits = 2000;                   // [1, 1e7]
+  double section_radius = 0.05;          // m, section points this close to the z axis, [0, 10]; 0 = all (ours)
+  [[nodiscard]] RansacEllipseOptions fit() const {
+    RansacEllipseOptions f;
+    f.section_height = section_height;
+    f.section_half_thickness = section_half_thickness;
+    f.inlier_distance = inlier_distance;
+    f.max_fits = max_fits;
+    return f;
+  }
+};
+
+struct StemEllipseSegmentation {
+  RansacEllipseResult fit;           // the stalk ellipse (full axes) and its section
+  std::vector<std::size_t> stem;     // indices into the plant inside the grown ellipse, ascending
+  std::vector<std::size_t> rest;     // the others, ascending
+};
+
+[[nodiscard]] StemEllipseSegmentation stem_ellipse_segmentation(std::span<const Vec3> plant,
+                                                                const StemEllipseOptions& options, std::uint64_t seed);
+
+void register_seg_stem_ellipse(StageRegistry& registry);
+
+}  // namespace tb
