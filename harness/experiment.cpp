@@ -201,6 +201,121 @@ double row_value(const ResultRow& r, const std::string& metric) {
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+// A per-item table: the paper's rows (its items, truth, estimate, error)
+// and, beside them, ours in sample order (our items are other plants and
+// leaves: the layout compares, the rows do not pair), per method and trait,
+// with the mean relative error of each side at the foot.
+std::string rows_section(const ExperimentSpec& e, const RowsSpec& spec, const Configured& main,
+                         const ExperimentContext& ctx) {
+  const CsvTable table = read_csv(ctx.paper_tables / spec.file);
+  const auto need = [&](const std::string& col) {
+    if (!col.empty() && table.column(col) < 0)
+      fail_input(fmt::format("experiment {}: {} has no column '{}'", e.name, spec.file, col));
+  };
+  for (const auto& c : spec.item) need(c);
+  need(spec.unit_column);
+  if (spec.trait.empty()) need("trait");
+  struct PaperRow {
+    std::string item, truth, estimate, error;
+  };
+  struct Series {
+    std::string method, trait, unit;
+    std::vector<PaperRow> rows;
+  };
+  std::vector<Series> series;
+  const auto add = [&](const std::string& method, const std::string& trait, const std::string& unit, PaperRow row) {
+    auto it = std::find_if(series.begin(), series.end(),
+                           [&](const Series& s) { return s.method == method && s.trait == trait; });
+    if (it == series.end()) it = series.insert(series.end(), Series{method, trait, unit, {}});
+    it->rows.push_back(std::move(row));
+  };
+  const auto relative = [&](double truth, double estimate) {
+    return spec.absolute ? std::abs(estimate - truth) : 100.0 * std::abs(estimate - truth) / std::abs(truth);
+  };
+  const std::string species(find_preset(e.preset).species);
+  const auto paper_error = [&](const std::vector<std::string>& row, const std::string& est_col,
+                               const std::string& err_col) {
+    if (!err_col.empty())
+      if (std::string printed = cell(table, row, err_col); !printed.empty()) return printed;
+    const std::string ts = spec.truth.empty() ? "" : cell(table, row, spec.truth);
+    const std::string vs = est_col.empty() ? "" : cell(table, row, est_col);
+    if (ts.empty() || vs.empty()) return std::string();
+    const double t = std::atof(ts.c_str()), v = std::atof(vs.c_str());
+    return t != 0.0 || spec.absolute ? fmt::format("{:.2f}", relative(t, v)) : std::string();
+  };
+  const auto text = [&](const std::vector<std::string>& row, const std::string& col) {
+    return col.empty() ? std::string("–") : cell(table, row, col);
+  };
+  for (const auto& row : table.rows) {
+    if (const std::string sp = cell(table, row, "species"); !sp.empty() && sp != species) continue;
+    std::string item;
+    for (const auto& c : spec.item) item += (item.empty() ? "" : " / ") + cell(table, row, c);
+    const std::string unit = spec.unit_column.empty() ? spec.unit : cell(table, row, spec.unit_column);
+    (void)si_per_unit(unit, spec.file);
+    if (!spec.columns.empty()) {
+      for (const auto& [method, cols] : spec.columns) {
+        need(cols.first);
+        need(cols.second);
+        add(method, spec.trait, unit,
+            {item, text(row, spec.truth), text(row, cols.first), paper_error(row, cols.first, cols.second)});
+      }
+      continue;
+    }
+    need(spec.truth);
+    need(spec.estimate);
+    need(spec.error);
+    const std::string csv_trait = spec.trait.empty() ? cell(table, row, "trait") : spec.trait;
+    std::string trait = csv_trait;
+    if (auto t = spec.traits.find(trait); t != spec.traits.end()) trait = t->second;
+    std::string method;
+    if (auto m = spec.methods.find(csv_trait); m != spec.methods.end()) method = m->second;
+    else if (auto m2 = spec.methods.find(trait); m2 != spec.methods.end()) method = m2->second;
+    else continue;  // a trait this experiment does not measure
+    add(method, trait, unit, {item, text(row, spec.truth), text(row, spec.estimate), paper_error(row, spec.estimate, spec.error)});
+  }
+  std::string md = fmt::format("\n## {} ({}): the paper's rows beside ours\n\nOur items are other plants (and "
+                               "leaves) than the paper's: the columns compare, the rows do not pair. Ours in sample "
+                               "order, matched leaves only; {} (computed for a paper row that prints none).\n",
+                               spec.title, spec.file,
+                               spec.absolute ? "difference = |estimate - truth|" : "error = |estimate - truth| / truth");
+  for (const auto& s : series) {
+    const auto trait = find_trait(s.trait);
+    if (!trait) fail_input(fmt::format("experiment {}: {}: unknown trait '{}'", e.name, spec.file, s.trait));
+    const double scale = si_per_unit(s.unit, spec.file);
+    std::vector<const ResultRow*> ours;
+    for (const auto& r : main.run.rows)
+      if (r.method == s.method && r.trait == *trait && r.ok && r.truth && r.estimate && (spec.absolute || *r.truth != 0.0))
+        ours.push_back(&r);
+    const std::string err = spec.absolute ? fmt::format("difference {}", s.unit) : std::string("error %");
+    md += fmt::format("\n### `{}` {} ({})\n\n| paper: {} | truth | estimate | {} | ours: sample | truth | "
+                      "estimate | {} |\n| --- | ---: | ---: | ---: | --- | ---: | ---: | ---: |\n",
+                      s.method, s.trait, s.unit, spec.item.empty() ? std::string("row") : fmt::format("{}", fmt::join(spec.item, " / ")),
+                      err, err);
+    double paper_sum = 0.0, our_sum = 0.0;
+    std::size_t paper_n = 0;
+    for (std::size_t k = 0; k < std::max(s.rows.size(), ours.size()); ++k) {
+      std::string left = "| | | | ", right = " | | | |";
+      if (k < s.rows.size()) {
+        const auto& p = s.rows[k];
+        left = fmt::format("| {} | {} | {} | {} ", p.item, p.truth, p.estimate, p.error);
+        if (!p.error.empty()) paper_sum += std::atof(p.error.c_str()), ++paper_n;
+      }
+      if (k < ours.size()) {
+        const auto& r = *ours[k];
+        const double err = relative(*r.truth, *r.estimate) / (spec.absolute ? scale : 1.0);
+        our_sum += err;
+        right = fmt::format("| {} | {} | {} | {:.2f} |", r.sample_id, fmt_num(*r.truth / scale), fmt_num(*r.estimate / scale), err);
+      }
+      md += left + right + "\n";
+    }
+    md += fmt::format("| **mean** | | | **{}** | **{} rows** | | | **{}** |\n",
+                      paper_n ? fmt::format("{:.2f}", paper_sum / static_cast<double>(paper_n)) : "–",
+                      ours.size(), ours.empty() ? "–" : fmt::format("{:.2f}", our_sum / static_cast<double>(ours.size())));
+  }
+  if (series.empty()) md += "\nNone of the table's traits is measured here.\n";
+  return md;
+}
+
 std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
                               const ExperimentContext& ctx) {
   const CsvTable table = read_csv(ctx.paper_tables / p.file);
@@ -383,7 +498,7 @@ ExperimentSpec read_experiment(const fs::path& path) {
                                            "sensor",    "methods",     "bootstrap", "published",
                                            "fits",      "sweeps",      "plant_cloud", "settings",
                                            "pipeline",  "write_views", "pose_rotation_error_deg",
-                                           "pose_translation_error"};
+                                           "pose_translation_error", "rows"};
   for (const auto& kv : root)
     if (!known.count(kv.first.as<std::string>())) bad(path, kv.first.as<std::string>(), "unknown key");
   ExperimentSpec e;
@@ -470,6 +585,51 @@ ExperimentSpec read_experiment(const fs::path& path) {
       if (ps.per_item && ps.metric != "laa" && ps.metric != "mape")
         bad(path, "published.per_item", "per-sample values exist for laa and mape only, not " + ps.metric);
       e.published.push_back(std::move(ps));
+    }
+  }
+  if (const auto rows = root["rows"]) {
+    if (!rows.IsSequence()) bad(path, "rows", "expected a list");
+    for (const auto& n : rows) {
+      if (!n.IsMap()) bad(path, "rows", "expected a list of mappings");
+      for (const auto& kv : n)
+        if (static const std::set<std::string> keys{"file", "title", "item", "trait", "traits", "methods", "truth",
+                                                     "estimate", "error", "columns", "unit", "unit_column",
+                                                     "error_kind"};
+            !keys.count(kv.first.as<std::string>()))
+          bad(path, "rows." + kv.first.as<std::string>(), "unknown key");
+      RowsSpec r;
+      r.file = get<std::string>(n, "file", path, "");
+      if (r.file.empty()) bad(path, "rows.file", "required");
+      r.title = get<std::string>(n, "title", path, r.file);
+      r.item = get<std::vector<std::string>>(n, "item", path, {});
+      r.trait = get<std::string>(n, "trait", path, "");
+      r.traits = get<std::map<std::string, std::string>>(n, "traits", path, {});
+      r.methods = get<std::map<std::string, std::string>>(n, "methods", path, {});
+      r.truth = get<std::string>(n, "truth", path, "truth");
+      r.estimate = get<std::string>(n, "estimate", path, "estimate");
+      r.error = get<std::string>(n, "error", path, "");
+      for (const auto& [method, cols] : get<std::map<std::string, std::vector<std::string>>>(n, "columns", path, {})) {
+        if (cols.empty() || cols.size() > 2) bad(path, "rows.columns." + method, "expected [estimate, error] or [estimate]");
+        r.columns[method] = {cols[0], cols.size() > 1 ? cols[1] : std::string()};
+      }
+      r.unit = get<std::string>(n, "unit", path, "");
+      r.unit_column = get<std::string>(n, "unit_column", path, "");
+      const std::string kind = get<std::string>(n, "error_kind", path, "relative");
+      if (kind != "relative" && kind != "absolute")
+        bad(path, "rows.error_kind", "'" + kind + "': expected relative or absolute");
+      r.absolute = kind == "absolute";
+      if (!r.unit.empty()) (void)si_per_unit(r.unit, path.string());
+      if (r.unit.empty() && r.unit_column.empty()) bad(path, "rows.unit", "the table's unit (unit or unit_column) is required");
+      if (!r.trait.empty() && !find_trait(r.trait)) bad(path, "rows.trait", "unknown trait '" + r.trait + "'");
+      for (const auto& [from, to] : r.traits)
+        if (!find_trait(to)) bad(path, "rows.traits." + from, "unknown trait '" + to + "'");
+      for (const auto& [trait, method] : r.methods)
+        if (!builtin_registry().find(method)) bad(path, "rows.methods." + trait, "unknown method '" + method + "'");
+      for (const auto& [method, cols] : r.columns)
+        if (!builtin_registry().find(method)) bad(path, "rows.columns." + method, "unknown method");
+      if (!r.columns.empty() && r.trait.empty()) bad(path, "rows.columns", "needs rows.trait (the table's one trait)");
+      if (r.columns.empty() && r.methods.empty()) bad(path, "rows", "needs methods (trait -> method) or columns");
+      e.rows.push_back(std::move(r));
     }
   }
   if (const auto fits = root["fits"]) {
@@ -598,6 +758,7 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
 
   for (const auto& p : e.published) md += published_section(e, p, main, ctx);
   for (const auto& f : e.fits) md += fits_section(e, f, main, ctx);
+  for (const auto& r : e.rows) md += rows_section(e, r, main, ctx);
 
   for (const auto& sw : e.sweeps) {
     const fs::path dir = out / "sweeps" / sw.name;

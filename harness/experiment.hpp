@@ -38,6 +38,20 @@
 //     methods: {plant_height: height.extent}    # the CSV's (or our) trait -> method, when the CSV has no method column
 //     unit: cm                   # unit of the published column for dimensional metrics (mae,
 //     unit_column: mae_unit      #   rmse, bias): m, cm, mm, cm2, mm2, m2, cm3, deg; or read per row
+//   rows:                        # a per-item table (corn-tof Tables 1-2, corn-kinect Table 1):
+//     - file: corn-tof_table1_stem.csv   #   the paper's rows, ours beside them in sample order
+//       title: "Table 1: stem per plant"
+//       item: [plant]            #   the CSV columns that name the paper's item
+//       traits: {..}             #   CSV trait -> ours (a trait column), or trait: leaf_angle
+//       methods: {stem_height: height.stem}   # CSV (or our) trait -> method
+//       truth: truth             #   columns (defaults truth, estimate; error: relative error %,
+//       estimate: estimate       #   computed from truth and estimate when absent)
+//       error: published_error_pct
+//       columns: {angle.ransac_plane: [plane_fit, plane_fit_error_pct]}  # or per-method columns
+//       unit_column: unit        #   or unit: cm (the CSV's values; ours shown in it)
+//       error_kind: absolute     #   relative (default: |e - t| / t, %) or absolute (|e - t|, the unit)
+//                                #   truth: "" / estimate: "" when the paper prints only errors;
+//                                #   a species column keeps the preset's species' rows
 //   fits:                        # lettuce-kinect Table 3: reference = f(measured)
 //     file: lettuce-kinect_table3_fits.csv  # relation, x, y, model, published_formula,
 //     relation: reference_kinect            # published_r2, published_rmse, rmse_unit, n
@@ -97,6 +111,18 @@ struct PublishedSpec {
   std::string unit, unit_column;               // the published column's unit (dimensional metrics)
 };
 
+struct RowsSpec {
+  std::string file, title;     // file relative to the paper-tables folder
+  std::vector<std::string> item;               // CSV columns naming the paper's item
+  std::string trait;                           // fixed trait (no trait column)
+  std::map<std::string, std::string> traits;   // CSV trait name -> our trait id
+  std::map<std::string, std::string> methods;  // CSV trait (or our trait id) -> method id
+  std::string truth = "truth", estimate = "estimate", error;  // columns; error empty: computed
+  std::map<std::string, std::pair<std::string, std::string>> columns;  // method -> (estimate, error) columns
+  std::string unit, unit_column;
+  bool absolute = false;       // error_kind: absolute (|e - t|) instead of relative (%)
+};
+
 struct FitsSpec {
   std::string file;      // relative to the paper-tables folder
   std::string relation;  // rows of this relation
@@ -117,6 +143,7 @@ struct ExperimentSpec {
   std::string plant_cloud = "scene";
   std::vector<PublishedSpec> published;
   std::vector<FitsSpec> fits;
+  std::vector<RowsSpec> rows;
   std::vector<SweepSpec> sweeps;
 };
 

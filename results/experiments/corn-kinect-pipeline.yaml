@@ -30,3 +30,12 @@ published:
     column: published_r2
     traits: {plant_height: height_extent}
     methods: {plant_height: height.extent, leaf_area: area.gpt_mesh}
+# Table 1 row by row: the paper's 20 stalks, ours beside.
+rows:
+  - file: corn-kinect_table1_stalk.csv
+    title: "corn-kinect Table 1: stalk axes"
+    item: [stalk]
+    unit_column: unit
+    error: published_error_pct
+    traits: {stalk_long_axis: stem_major_axis, stalk_short_axis: stem_minor_axis}
+    methods: {stem_major_axis: stem.ransac_ellipse, stem_minor_axis: stem.ransac_ellipse}

@@ -38,3 +38,17 @@ published:
 # each view aligned to all the others (ours).
 sweeps:
   - {name: icp_scheme, parameter: option, method: reg.icp, option: sequential, values: [0, 1], metric: mape}
+# Tables 1 and 2 row by row: the paper's plants and leaves, ours beside.
+rows:
+  - file: corn-tof_table1_stem.csv
+    title: "corn-tof Table 1: stem per plant"
+    item: [plant]
+    unit_column: unit
+    error: published_error_pct
+    methods: {stem_major_axis: stem.slice_ellipse, stem_minor_axis: stem.slice_ellipse, stem_height: height.stem}
+  - file: corn-tof_table2_leaf_angle.csv
+    title: "corn-tof Table 2: leaf angle per leaf"
+    item: [plant, leaf]
+    trait: leaf_angle
+    unit_column: unit
+    columns: {angle.ransac_plane: [plane_fit, plane_fit_error_pct], angle.skeleton: [skeleton, skeleton_error_pct]}

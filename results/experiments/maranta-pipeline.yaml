@@ -23,3 +23,22 @@ published:
     methods: {leaf_length: lw.pca_box, leaf_width: lw.pca_box}
 sweeps:
   - {name: don_threshold, parameter: option, method: seg.stem_don, option: threshold, values: [0.03, 0.06, 0.09, 0.12, 0.18], metric: mape}
+# Tables II and III leaf by leaf: the paper's leaves (this species' rows),
+# ours beside them (matched leaves).
+rows:
+  - file: mvs-ornamentals_table2_lw_error.csv
+    title: "mvs-ornamentals Table II: length and width error per leaf"
+    item: [sample, leaf]
+    unit: cm
+    truth: ""
+    estimate: ""
+    error: published_error_pct
+    methods: {leaf_length: lw.pca_box, leaf_width: lw.pca_box}
+  - file: mvs-ornamentals_table3_inclination.csv
+    title: "mvs-ornamentals Table III: inclination per leaf"
+    item: [sample, leaf]
+    trait: leaf_inclination
+    unit_column: unit
+    error: published_difference
+    error_kind: absolute
+    methods: {leaf_inclination: angle.pca_normal}

@@ -2,6 +2,8 @@
 // dataset, run, paper comparison and sweep all written).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fmt/format.h>
 #include <fstream>
 #include <map>
 
@@ -103,6 +105,75 @@ TEST(Experiment, SmallExperimentEndToEnd) {
   for (const char* f : {"report.md", "run/summary.csv", "data/manifest.csv", "sweeps/noise/sweep.csv",
                         "sweeps/noise/leaf_length.png", "sweeps/noise/runs/noise_mm_1/run/results.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+}
+
+// Per-item tables (corn-tof Tables 1-2): the paper's rows as printed, a
+// missing error computed from truth and estimate, per-method columns, ours
+// beside them in the paper's unit with the error recomputed from our
+// results, and the means at the foot.
+TEST(Experiment, RowTablesSetThePapersRowsBesideOurs) {
+  tb::test::TempDir d;
+  const auto tables = d.folder("tables");
+  std::ofstream(tables / "t1.csv") << "plant,trait,unit,truth,estimate,published_error_pct\n"
+                                       "1,leaf_length,cm,10.0,11.0,10.00\n2,leaf_length,cm,20.0,19.0,\n"
+                                       "1,leaf_size,cm,1,1,0\n";
+  std::ofstream(tables / "t2.csv") << "plant,leaf,unit,truth,a,a_err,b\n1,1,cm,10.0,12.0,20.00,9.0\n";
+  std::ofstream(tables / "t3.csv") << "species,leaf,unit,estimate,truth,published_difference\n"
+                                       "eggplant,1,mm,105,100,\nmaranta_arundinacea,1,mm,1,2,1\n";
+  const auto file = write(d, "r.yaml",
+                          "name: rows\npreset: eggplant-kinect\ncount: 2\nseed: 2\nmethods: 'lw.pca_box,lw.chord'\n"
+                          "bootstrap: 20\nrows:\n"
+                          "  - {file: t1.csv, title: T1, item: [plant], unit_column: unit, error: published_error_pct,\n"
+                          "     methods: {leaf_length: lw.pca_box}}\n"
+                          "  - {file: t2.csv, title: T2, item: [plant, leaf], trait: leaf_length, unit: cm,\n"
+                          "     columns: {lw.pca_box: [a, a_err], lw.chord: [b]}}\n"
+                          "  - {file: t3.csv, title: T3, item: [leaf], unit_column: unit, error: published_difference, trait: leaf_length,\n"
+                          "     error_kind: absolute, methods: {leaf_length: lw.pca_box}}\n");
+  ExperimentContext ctx;
+  ctx.paper_tables = tables;
+  const auto out = d.path() / "out";
+  const std::string md = run_experiment(read_experiment(file), out, ctx);
+  EXPECT_NE(md.find("## T1 (t1.csv): the paper's rows beside ours"), std::string::npos) << md;
+  EXPECT_NE(md.find("### `lw.pca_box` leaf_length (cm)"), std::string::npos) << md;
+  EXPECT_EQ(md.find("leaf_size"), std::string::npos) << md;  // a trait without a method is not shown
+  // Our first row: the first lw.pca_box leaf_length result, in cm.
+  const CsvTable results = read_csv(out / "run/results.csv");
+  std::vector<std::string> first;
+  for (const auto& r : results.rows)
+    if (r[1] == "lw.pca_box" && r[2] == "leaf_length") {
+      first = r;
+      break;
+    }
+  ASSERT_FALSE(first.empty());
+  const double t = std::stod(first[3]), v = std::stod(first[4]);
+  const std::string ours = fmt::format("| {} | {:.4g} | {:.4g} | {:.2f} |", first[0], t * 100, v * 100,
+                                       100 * std::abs(v - t) / t);
+  EXPECT_NE(md.find("| 1 | 10.0 | 11.0 | 10.00 " + ours), std::string::npos) << ours << "\n" << md;
+  EXPECT_NE(md.find("| 2 | 20.0 | 19.0 | 5.00 |"), std::string::npos) << md;  // computed: |19 - 20| / 20
+  EXPECT_NE(md.find("| **mean** | | | **7.50** | **2 rows** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 / 1 | 10.0 | 12.0 | 20.00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("### `lw.chord` leaf_length (cm)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 / 1 | 10.0 | 9.0 | 10.00 |"), std::string::npos) << md;
+  // Absolute differences in the table's unit; other species' rows dropped.
+  const auto t3 = md.find("## T3");
+  ASSERT_NE(t3, std::string::npos) << md;
+  const std::string ours_mm = fmt::format("| {} | {:.4g} | {:.4g} | {:.2f} |", first[0], t * 1000, v * 1000,
+                                          1000 * std::abs(v - t));
+  EXPECT_NE(md.find("| 1 | 100 | 105 | 5.00 " + ours_mm, t3), std::string::npos) << ours_mm << "\n" << md.substr(t3);
+  EXPECT_NE(md.find("difference mm", t3), std::string::npos);
+  EXPECT_EQ(md.find("| 1 | 2 | 1 |", t3), std::string::npos);
+  // Errors name the file and the column.
+  std::ofstream(tables / "bad.csv") << "plant,trait,unit,truth\n1,leaf_length,cm,1\n";
+  const auto bad = write(d, "b.yaml",
+                         "name: b\npreset: eggplant-kinect\ncount: 2\nmethods: lw.pca_box\nrows:\n"
+                         "  - {file: bad.csv, item: [plant], unit_column: unit, methods: {leaf_length: lw.pca_box}}\n");
+  EXPECT_EQ(message_of([&] { (void)run_experiment(read_experiment(bad), d.path() / "b", ctx); }),
+            "experiment b: bad.csv has no column 'estimate'");
+  EXPECT_NE(message_of([&] {
+              (void)read_experiment(write(d, "c.yaml", "name: c\npreset: eggplant-kinect\nrows:\n"
+                                                       "  - {file: t1.csv, methods: {leaf_length: lw.pca_box}}\n"));
+            }).find("rows.unit"),
+            std::string::npos);
 }
 
 // Option sweeps run one method at each value on the main data; published
