@@ -294,7 +294,7 @@ std::string rows_section(const ExperimentSpec& e, const RowsSpec& spec, const Co
     double paper_sum = 0.0, our_sum = 0.0;
     std::size_t paper_n = 0;
     for (std::size_t k = 0; k < std::max(s.rows.size(), ours.size()); ++k) {
-      std::string left = "| | | | ", right = " | | | |";
+      std::string left = "| | | | ", right = "| | | | |";
       if (k < s.rows.size()) {
         const auto& p = s.rows[k];
         left = fmt::format("| {} | {} | {} | {} ", p.item, p.truth, p.estimate, p.error);

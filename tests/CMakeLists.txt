@@ -6,7 +6,8 @@ target_link_libraries(tb_tests PRIVATE tb_harness tb_warnings GTest::gtest_main 
   nlohmann_json::nlohmann_json tb_pcl)
 # The CLI tests run the real binary.
 add_dependencies(tb_tests traitbench)
-target_compile_definitions(tb_tests PRIVATE TRAITBENCH_BINARY="$<TARGET_FILE:traitbench>")
+target_compile_definitions(tb_tests PRIVATE TRAITBENCH_BINARY="$<TARGET_FILE:traitbench>"
+  TRAITBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(tb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(tb_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -58,6 +58,17 @@ Eigen::Isometry3d scaled(const Eigen::Isometry3d& t, double w) {
   return out;
 }
 
+// A correction with its rotation angle at most max_deg and its translation
+// at most max_shift (each scaled down on its own).
+Eigen::Isometry3d limited(const Eigen::Isometry3d& t, double max_deg, double max_shift) {
+  const Eigen::AngleAxisd aa(Eigen::Quaterniond(t.linear()).normalized());
+  const double angle_deg = aa.angle() / kDeg, shift = t.translation().norm();
+  Eigen::Isometry3d out = t;
+  if (angle_deg > max_deg) out.linear() = Eigen::AngleAxisd(max_deg * kDeg, aa.axis()).toRotationMatrix();
+  if (shift > max_shift) out.translation() = t.translation() * (max_shift / shift);
+  return out;
+}
+
 void require_views(const Sample& sample, const char* who) {
   if (sample.views.empty())
     fail(fmt::format("{}: sample {} has no views (a multi-view scan: manifest column `views`, datasets/views.hpp)",
@@ -296,7 +307,10 @@ MultiViewIcpReport register_views_icp(const std::vector<ScanView>& views, const 
       rep.iterations[v] = r.iterations;
       rep.rms[v] = r.rms;
       if (r.correspondences < o.icp.min_correspondences) ++rep.unregistered;
-      else rep.poses[v] = r.transform * rep.poses[v];
+      else
+        rep.poses[v] = (o.limit_correction ? limited(r.transform, o.icp.rotation_epsilon_deg, o.icp.translation_epsilon)
+                                           : r.transform) *
+                       rep.poses[v];
       const auto added = region_of(v, rep.poses[v]);
       model.insert(model.end(), added.begin(), added.end());
     }
@@ -330,7 +344,9 @@ MultiViewIcpReport register_views_icp(const std::vector<ScanView>& views, const 
         failed[v] = 1;
         return;
       }
-      const Eigen::Isometry3d step = scaled(r.transform, relax);
+      const Eigen::Isometry3d step =
+          o.limit_correction ? limited(scaled(r.transform, relax), o.icp.rotation_epsilon_deg, o.icp.translation_epsilon)
+                             : scaled(r.transform, relax);
       next[v] = step * rep.poses[v];
       still[v] = rotation_angle_deg(step.linear()) < o.icp.rotation_epsilon_deg &&
                  step.translation().norm() < o.icp.translation_epsilon;
@@ -476,6 +492,7 @@ struct IcpStageOptions {
   int rounds = 3;                       // (ours)
   int max_source_points = 20000;        // per view (ours)
   bool sequential = true;               // corn-tof 2.1.4
+  bool limit_correction = false;        // corn-tof 2.1.4, the literal reading of r and t
   double crop_radius = 0.0;             // m, merge crop as reg.turntable's (ours)
   double crop_z_min = -1e3;
   double crop_z_max = 1e3;
@@ -523,6 +540,10 @@ const OptionBinder<IcpStageOptions>& icp_binder() {
     o.option("sequential", &IcpStageOptions::sequential, 0, 1, "",
              "views added one by one, each aligned to the views before it; false: each against all the others",
              "corn-tof 2.1.4 (false: ours)");
+    o.option("limit_correction", &IcpStageOptions::limit_correction, 0, 1, "",
+             "r and t also cap each view's correction (rotation at most r, translation at most t)",
+             "corn-tof 2.1.4 read literally ('ICP will not rotate the source point cloud by an angle more than r'); "
+             "false: r and t are only the convergence test (ours, PCL's epsilons)");
     o.option("rounds", &IcpStageOptions::rounds, 1, 100, "count",
              "rounds of every view against the merge of the others (sequential = false)", "ours");
     o.option("max_source_points", &IcpStageOptions::max_source_points, 3, 1e9, "count",
@@ -593,6 +614,7 @@ void register_reg_icp(StageRegistry& registry) {
     mo.region = {o.icp_radius, o.icp_z_min, o.icp_z_max};
     mo.rounds = o.rounds;
     mo.sequential = o.sequential;
+    mo.limit_correction = o.limit_correction;
     mo.max_source_points = static_cast<std::size_t>(o.max_source_points);
     const auto before = reported_poses(sample.views);
     const MultiViewIcpReport rep = register_views_icp(sample.views, before, mo);

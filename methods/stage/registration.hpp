@@ -18,7 +18,10 @@
 //       which we read as PCL's convergence test: a view's ICP stops when one
 //       iteration's update rotates by less than r and moves by less than t
 //       (the paper's "ICP will not rotate the source point cloud by an angle
-//       more than r" describes those epsilons).
+//       more than r" describes those epsilons). Read literally, the same
+//       sentence caps each view's correction at r and t: limit_correction
+//       = true (the rotation of a view's correction, per round in the
+//       all-others scheme, scaled down to r, its translation to t).
 //   reg.turntable_axis  (ours) estimates the turntable axis from the views
 //       themselves when it was not calibrated: see estimate_turntable_axis.
 //
@@ -189,6 +192,7 @@ struct MultiViewIcpOptions {
   int rounds = 3;                           // [1, 100] (ours; the all-others scheme only)
   std::size_t max_source_points = 20000;    // per view (ours)
   bool sequential = true;                   // corn-tof 2.1.4's one-by-one scheme; false: all-others (ours)
+  bool limit_correction = false;            // cap each view's correction at r and t (corn-tof read literally)
 };
 
 struct MultiViewIcpReport {

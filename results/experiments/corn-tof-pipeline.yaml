@@ -36,8 +36,10 @@ published:
               leaf_angle_plane_fit: angle.ransac_plane, leaf_angle_skeleton: angle.skeleton}
 # The ICP scheme: corn-tof's one by one (sequential, the main run) against
 # each view aligned to all the others (ours).
+# And r, t read literally as caps on each view's correction (limit_correction).
 sweeps:
   - {name: icp_scheme, parameter: option, method: reg.icp, option: sequential, values: [0, 1], metric: mape}
+  - {name: icp_limit, parameter: option, method: reg.icp, option: limit_correction, values: [1], metric: mape}
 # Tables 1 and 2 row by row: the paper's plants and leaves, ours beside.
 rows:
   - file: corn-tof_table1_stem.csv

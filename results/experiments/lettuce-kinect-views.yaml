@@ -27,3 +27,13 @@ published:
              absolute_height_plant_bottom: height_absolute}
     methods: {relative_height: height.relative, absolute_height_soil: height.absolute_soil,
               absolute_height_plant_bottom: height.absolute_plant_bottom, projected_leaf_area: area.projected_grid}
+fits:
+  file: lettuce-kinect_table3_fits.csv
+  relation: reference_kinect
+  map:
+    kinect_relative_height: height.relative/height_relative
+    kinect_absolute_height_soil: height.absolute_soil/height_absolute
+    kinect_absolute_height_plant_bottom: height.absolute_plant_bottom/height_absolute
+    kinect_total_leaf_area: area.mesh_total/total_leaf_area
+    kinect_projected_leaf_area: area.projected_grid/projected_leaf_area
+    kinect_volume: volume.tetra_grid/volume_tissue

@@ -116,6 +116,7 @@ TEST(Experiment, RowTablesSetThePapersRowsBesideOurs) {
   const auto tables = d.folder("tables");
   std::ofstream(tables / "t1.csv") << "plant,trait,unit,truth,estimate,published_error_pct\n"
                                        "1,leaf_length,cm,10.0,11.0,10.00\n2,leaf_length,cm,20.0,19.0,\n"
+                                       "3,leaf_length,cm,30.0,30.0,0.00\n"
                                        "1,leaf_size,cm,1,1,0\n";
   std::ofstream(tables / "t2.csv") << "plant,leaf,unit,truth,a,a_err,b\n1,1,cm,10.0,12.0,20.00,9.0\n";
   std::ofstream(tables / "t3.csv") << "species,leaf,unit,estimate,truth,published_difference\n"
@@ -150,7 +151,8 @@ TEST(Experiment, RowTablesSetThePapersRowsBesideOurs) {
                                        100 * std::abs(v - t) / t);
   EXPECT_NE(md.find("| 1 | 10.0 | 11.0 | 10.00 " + ours), std::string::npos) << ours << "\n" << md;
   EXPECT_NE(md.find("| 2 | 20.0 | 19.0 | 5.00 |"), std::string::npos) << md;  // computed: |19 - 20| / 20
-  EXPECT_NE(md.find("| **mean** | | | **7.50** | **2 rows** |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 3 | 30.0 | 30.0 | 0.00 | | | | |\n"), std::string::npos) << md;  // more paper rows than ours
+  EXPECT_NE(md.find("| **mean** | | | **5.00** | **2 rows** |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 1 / 1 | 10.0 | 12.0 | 20.00 |"), std::string::npos) << md;
   EXPECT_NE(md.find("### `lw.chord` leaf_length (cm)"), std::string::npos) << md;
   EXPECT_NE(md.find("| 1 / 1 | 10.0 | 9.0 | 10.00 |"), std::string::npos) << md;

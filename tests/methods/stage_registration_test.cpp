@@ -204,6 +204,29 @@ TEST(StageRegistration, SequentialIcpKeepsViewZeroAndAlignsTheRest) {
   EXPECT_EQ(r.values.at("unregistered_views"), 0.0);
 }
 
+// limit_correction (corn-tof's "ICP will not rotate the source point cloud
+// by an angle more than r", read literally): every view's correction stays
+// within r = 0.256 deg and t = 0.3 mm, so the sequential scheme cannot
+// drift beyond the reported error plus r.
+TEST(StageRegistration, LimitedCorrectionStaysWithinRAndT) {
+  for (const char* sequential : {"true", "false"}) {
+    Sample s = boxes_sample(1.0, 0.005);
+    std::vector<Eigen::Isometry3d> before;
+    for (const auto& v : s.views) before.push_back(v.reported_pose);
+    const auto r = run("reg.icp", s, {{"sequential", sequential}, {"limit_correction", "true"}, {"rounds", "1"}});
+    for (std::size_t v = 0; v < s.views.size(); ++v) {
+      const Eigen::Isometry3d c = s.views[v].reported_pose * before[v].inverse();
+      EXPECT_LE(angle_deg(c.linear()), 0.256 + 1e-9) << sequential << " " << v;
+      EXPECT_LE(c.translation().norm(), 0.0003 + 1e-12) << sequential << " " << v;
+    }
+    EXPECT_LE(r.values.at("rotation_max_deg"), 1.0 + 0.256 + 1e-9) << sequential;
+    std::printf("[registration] limited correction, sequential %s: rotation RMS %.3f -> %.3f deg, point RMS %.2f -> "
+                "%.2f mm\n",
+                sequential, r.values.at("rotation_rms_deg_before"), r.values.at("rotation_rms_deg"),
+                1e3 * r.values.at("point_rms_before"), 1e3 * r.values.at("point_rms"));
+  }
+}
+
 TEST(StageRegistration, IcpIsDeterministic) {
   Sample a = boxes_sample(1.0, 0.005), b = boxes_sample(1.0, 0.005);
   (void)run("reg.icp", a);

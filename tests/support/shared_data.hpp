@@ -11,8 +11,14 @@
 namespace tb::test {
 
 inline std::filesystem::path repository_root() {
-  // This file is tests/support/shared_data.hpp.
+#ifdef TRAITBENCH_SOURCE_DIR
+  // Absolute, from CMake: the tests find ../shared from any working folder.
+  return TRAITBENCH_SOURCE_DIR;
+#else
+  // This file is tests/support/shared_data.hpp (__FILE__ may be relative to
+  // the build folder).
   return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
+#endif
 }
 
 inline std::filesystem::path data_root() {
