@@ -275,7 +275,7 @@ std::string rows_section(const ExperimentSpec& e, const RowsSpec& spec, const Co
   }
   std::string md = fmt::format("\n## {} ({}): the paper's rows beside ours\n\nOur items are other plants (and "
                                "leaves) than the paper's: the columns compare, the rows do not pair. Ours in sample "
-                               "order, matched leaves only; {} (computed for a paper row that prints none).\n",
+                               "order (leaf rows: the matched leaves, by plant and leaf); {} (computed for a paper row that prints none).\n",
                                spec.title, spec.file,
                                spec.absolute ? "difference = |estimate - truth|" : "error = |estimate - truth| / truth");
   for (const auto& s : series) {
@@ -286,6 +286,8 @@ std::string rows_section(const ExperimentSpec& e, const RowsSpec& spec, const Co
     for (const auto& r : main.run.rows)
       if (r.method == s.method && r.trait == *trait && r.ok && r.truth && r.estimate && (spec.absolute || *r.truth != 0.0))
         ours.push_back(&r);
+    std::stable_sort(ours.begin(), ours.end(),
+                     [](const ResultRow* a, const ResultRow* b) { return a->sample_id < b->sample_id; });
     const std::string err = spec.absolute ? fmt::format("difference {}", s.unit) : std::string("error %");
     md += fmt::format("\n### `{}` {} ({})\n\n| paper: {} | truth | estimate | {} | ours: sample | truth | "
                       "estimate | {} |\n| --- | ---: | ---: | ---: | --- | ---: | ---: | ---: |\n",

@@ -228,6 +228,10 @@ PlantOutput run_plant(const Pipeline& p, const PlantUnit& unit, const PipelineOp
                                                  stage.id, leaves));
         } else {
           rec.points_in = sample->cloud.size();
+          if (step.optional_without_views) {  // a registration step: its input is the raw views
+            rec.points_in = 0;
+            for (const auto& v : sample->views) rec.points_in += v.cloud.size();
+          }
           rec.report = apply_stage(stage, *sample, call);
           rec.points_out = sample->cloud.size();
         }

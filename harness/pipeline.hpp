@@ -100,7 +100,7 @@ struct StageRecord {
   bool ok = false;
   std::string error;
   double seconds = 0.0;
-  std::size_t points_in = 0, points_out = 0;  // cloud (or summed view clouds for per_view steps)
+  std::size_t points_in = 0, points_out = 0;  // cloud (or summed view clouds for per_view and registration steps)
   StageReport report;
 };
 

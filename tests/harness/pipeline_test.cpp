@@ -338,6 +338,29 @@ TEST(Pipelines, SegmentedLeavesAreMatchedAndMeasuredAgainstTheirRows) {
   EXPECT_EQ(r2.plants[0].segmentation->leaves_found, 2u);  // flat leaves stay flat: labels kept, matches kept
 }
 
+// A registration step's input is the raw views: points_in counts them, not
+// the (here empty) cloud the sample was loaded with.
+TEST(Pipelines, RegistrationStepCountsTheViewsAsItsInput) {
+  std::vector<Sample> samples(1);
+  samples[0].id = "plant_views";
+  samples[0].level = Level::Plant;
+  for (int v = 0; v < 3; ++v) {
+    ScanView view;
+    for (int i = 0; i < 10 + v; ++i) view.cloud.points.emplace_back(0.01 * i, 0.01 * v, 0.1);
+    samples[0].views.push_back(std::move(view));
+  }
+  Pipeline p;
+  p.name = "test-views";
+  p.citation = {"corn-tof", "2.1.3"};
+  p.summary = "test";
+  p.steps = {{"reg.turntable", {}, false, true}};
+  const auto r = run_pipeline(p, dataset_from_samples("mem", samples), PipelineOptions{});
+  ASSERT_EQ(r.stages.size(), 1u);
+  ASSERT_TRUE(r.stages[0].ok) << r.stages[0].error;
+  EXPECT_EQ(r.stages[0].points_in, 33u);
+  EXPECT_EQ(r.stages[0].points_out, 33u);
+}
+
 TEST(Pipelines, RowsWithoutAFileAreOnePlantEach) {
   // In-memory samples (and rows of raw views only) have no file to share.
   std::vector<Sample> samples(2);
