@@ -30,7 +30,9 @@
 // Outputs the predicted leaves as parts "leaf_001".. (numbered from the
 // bottom by their lowest point) and the stem points as part "stem"
 // (methods/stage.hpp), subsets of the cloud with every attribute (true
-// labels included); the cloud itself is left as it is.
+// labels included), and the slice-ellipse centres of L as part
+// "stem_axis" (the leaf angle methods' stem axis); the cloud itself is left
+// as it is.
 // Defaults are the paper's (3.3): t_q = 0.1 mm, d2 = d3 = disks of radius
 // 20 px.
 //
