@@ -13,39 +13,17 @@ namespace {
 
 constexpr const char* kId = "seg.stem_ellipse";
 
-void check(const StemEllipseOptions& o) {
-  if (!(o.section_height >= 0.0 && o.section_height <= 10.0))
-    fail(fmt::format("{}: section_height must lie in [0, 10] m, got {}", kId, o.section_height));
-  if (!(o.section_half_thickness >= 1e-5 && o.section_half_thickness <= 1.0))
-    fail(fmt::format("{}: section_half_thickness must lie in [1e-5, 1] m, got {}", kId, o.section_half_thickness));
-  if (!(o.inlier_distance > 0.0 && o.inlier_distance <= 1.0))
-    fail(fmt::format("{}: inlier_distance must lie in (0, 1] m, got {}", kId, o.inlier_distance));
-  if (o.max_fits < 1) fail(fmt::format("{}: max_fits must be >= 1, got {}", kId, o.max_fits));
-  if (!(o.section_radius >= 0.0 && o.section_radius <= 10.0))
-    fail(fmt::format("{}: section_radius must lie in [0, 10] m, got {}", kId, o.section_radius));
-}
-
 }  // namespace
 
 StemEllipseSegmentation stem_ellipse_segmentation(std::span<const Vec3> plant, const StemEllipseOptions& o,
                                                   std::uint64_t seed) {
-  check(o);
+  const RansacEllipseOptions fit = o.fit();
+  check_ransac_ellipse(fit, kId);
   if (plant.empty()) fail(fmt::format("{}: the plant cloud is empty", kId));
-  double base = std::numeric_limits<double>::infinity();
-  for (const auto& p : plant) base = std::min(base, p.z());
-  const double zc = base + o.section_height;
-  std::vector<Eigen::Vector2d> xy;
-  for (const auto& p : plant)
-    if (std::abs(p.z() - zc) <= o.section_half_thickness &&
-        (o.section_radius <= 0.0 || std::hypot(p.x(), p.y()) <= o.section_radius))
-      xy.emplace_back(p.x(), p.y());
-  if (xy.size() < 6)
-    fail(fmt::format("{}: {} points within {} m of z = {:.4f} m ({} m above the lowest point) and {} m of the z axis, "
-                     "an ellipse fit needs 6",
-                     kId, xy.size(), o.section_half_thickness, zc, o.section_height, o.section_radius));
+  const StalkSection section = stalk_section(plant, fit, kId);  // stem.ransac_ellipse's section and fit
   StemEllipseSegmentation out;
-  out.fit = ransac_ellipse_2d(xy, o.fit(), seed);
-  out.fit.section_z = zc;
+  out.fit = ransac_ellipse_2d(section.xy, fit, seed);
+  out.fit.section_z = section.z;
   Ellipse2 grown = out.fit.ellipse;
   grown.major += 2.0 * o.inlier_distance;
   grown.minor += 2.0 * o.inlier_distance;

@@ -50,6 +50,7 @@ struct StemEllipseOptions {
     f.section_half_thickness = section_half_thickness;
     f.inlier_distance = inlier_distance;
     f.max_fits = max_fits;
+    f.section_radius = section_radius;
     return f;
   }
 };

@@ -18,15 +18,7 @@ namespace {
 
 constexpr const char* kId = "stem.ransac_ellipse";
 
-void check(const RansacEllipseOptions& o) {
-  if (!(o.section_height >= 0.0 && o.section_height <= 10.0))
-    fail(fmt::format("{}: section_height must lie in [0, 10] m, got {}", kId, o.section_height));
-  if (!(o.section_half_thickness >= 1e-5 && o.section_half_thickness <= 1.0))
-    fail(fmt::format("{}: section_half_thickness must lie in [1e-5, 1] m, got {}", kId, o.section_half_thickness));
-  if (!(o.inlier_distance > 0.0 && o.inlier_distance <= 1.0))
-    fail(fmt::format("{}: inlier_distance must lie in (0, 1] m, got {}", kId, o.inlier_distance));
-  if (o.max_fits < 1) fail(fmt::format("{}: max_fits must be >= 1, got {}", kId, o.max_fits));
-}
+void check(const RansacEllipseOptions& o) { check_ransac_ellipse(o, kId); }
 
 // Least squares of [x², xy, y², x, y] theta = -1 over `pts[idx]`.
 bool fit_conic(std::span<const Eigen::Vector2d> pts, std::span<const std::size_t> idx, double conic[5]) {
@@ -158,20 +150,40 @@ RansacEllipseResult ransac_ellipse_2d(std::span<const Eigen::Vector2d> section, 
   return r;
 }
 
+void check_ransac_ellipse(const RansacEllipseOptions& o, const char* who) {
+  if (!(o.section_height >= 0.0 && o.section_height <= 10.0))
+    fail(fmt::format("{}: section_height must lie in [0, 10] m, got {}", who, o.section_height));
+  if (!(o.section_half_thickness >= 1e-5 && o.section_half_thickness <= 1.0))
+    fail(fmt::format("{}: section_half_thickness must lie in [1e-5, 1] m, got {}", who, o.section_half_thickness));
+  if (!(o.inlier_distance > 0.0 && o.inlier_distance <= 1.0))
+    fail(fmt::format("{}: inlier_distance must lie in (0, 1] m, got {}", who, o.inlier_distance));
+  if (o.max_fits < 1) fail(fmt::format("{}: max_fits must be >= 1, got {}", who, o.max_fits));
+  if (!(o.section_radius >= 0.0 && o.section_radius <= 10.0))
+    fail(fmt::format("{}: section_radius must lie in [0, 10] m, got {}", who, o.section_radius));
+}
+
+StalkSection stalk_section(std::span<const Vec3> points, const RansacEllipseOptions& o, const char* who) {
+  double base = std::numeric_limits<double>::infinity();
+  for (const auto& p : points) base = std::min(base, p.z());
+  StalkSection s;
+  s.z = base + o.section_height;
+  for (const auto& p : points)
+    if (std::abs(p.z() - s.z) <= o.section_half_thickness &&
+        (o.section_radius <= 0.0 || std::hypot(p.x(), p.y()) <= o.section_radius))
+      s.xy.emplace_back(p.x(), p.y());
+  if (s.xy.size() < 6)
+    fail(fmt::format("{}: {} points within {} m of z = {:.4f} m ({} m above the lowest point){}, an ellipse fit needs 6",
+                     who, s.xy.size(), o.section_half_thickness, s.z, o.section_height,
+                     o.section_radius > 0.0 ? fmt::format(" and {} m of the z axis", o.section_radius) : ""));
+  return s;
+}
+
 RansacEllipseResult stem_ransac_ellipse(std::span<const Vec3> stem, const RansacEllipseOptions& o, std::uint64_t seed) {
   check(o);
   if (stem.empty()) fail(fmt::format("{}: no stem points", kId));
-  double base = std::numeric_limits<double>::infinity();
-  for (const auto& p : stem) base = std::min(base, p.z());
-  const double zc = base + o.section_height;
-  std::vector<Eigen::Vector2d> xy;
-  for (const auto& p : stem)
-    if (std::abs(p.z() - zc) <= o.section_half_thickness) xy.emplace_back(p.x(), p.y());
-  if (xy.size() < 6)
-    fail(fmt::format("{}: {} points within {} m of z = {:.4f} m ({} m above the lowest point), an ellipse fit needs 6",
-                     kId, xy.size(), o.section_half_thickness, zc, o.section_height));
-  RansacEllipseResult r = ransac_ellipse_2d(xy, o, seed);
-  r.section_z = zc;
+  const StalkSection section = stalk_section(stem, o, kId);
+  RansacEllipseResult r = ransac_ellipse_2d(section.xy, o, seed);
+  r.section_z = section.z;
   return r;
 }
 
@@ -190,6 +202,8 @@ const OptionBinder<RansacEllipseOptions>& binder() {
              "ours: corn-kinect's 'set threshold' is not printed; about the Kinect's noise at 1 m");
     o.option("max_fits", &RansacEllipseOptions::max_fits, 1, 1e7, "count",
              "most six-point groups (the paper: all n / 6)", "ours: caps the O(n²) pass");
+    o.option("section_radius", &RansacEllipseOptions::section_radius, 0.0, 10.0, "m",
+             "section points this close to the z axis (the stalk's line); 0 = all", "ours");
     o.option("refine", &RansacEllipseOptions::refine, 0, 1, "",
              "refit the conic to the standard points of the best group", "ours (the paper keeps the six-point fit)");
     return o;

@@ -22,7 +22,8 @@
 //       sample has one, else of the cloud, with |z - (z_base +
 //       section_height)| <= section_half_thickness, z_base the lowest of
 //       those points; section_height = 0.02 m is where the synthetic truth
-//       puts the caliper (PlantSpec::stem_axes_height);
+//       puts the caliper (PlantSpec::stem_axes_height); with section_radius
+//       > 0 (default 0: all) only the points that close to the z axis;
 //   coordinates centred on the section's centroid before fitting (the
 //       conic's "+ 1" normalisation then never meets a conic through the
 //       origin, and the origin lies inside the stalk);
@@ -45,6 +46,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "core/geometry.hpp"
 #include "methods/stem/corn_common.hpp"
@@ -59,6 +61,7 @@ struct RansacEllipseOptions {
   double inlier_distance = 0.002;        // m, (0, 1] (ours; corn-kinect: "the set threshold")
   int max_fits = 2000;                   // most six-point groups tried, [1, 1e7] (ours)
   bool refine = false;                   // refit to the inliers of the best group (ours)
+  double section_radius = 0.0;           // m, section points this close to the z axis, [0, 10]; 0 = all (ours)
 };
 
 struct RansacEllipseResult {
@@ -69,6 +72,20 @@ struct RansacEllipseResult {
   std::size_t fits = 0;         // six-point groups tried
   double section_z = 0.0;       // m
 };
+
+// Throws tb::Error naming `who` when an option is out of range.
+void check_ransac_ellipse(const RansacEllipseOptions& options, const char* who);
+
+// The stalk's cross-section: the (x, y) of the points within
+// section_half_thickness of section_height above the lowest point (and
+// within section_radius of the z axis when it is > 0), at height z.
+// Throws tb::Error naming `who` with fewer than 6 such points.
+struct StalkSection {
+  std::vector<Eigen::Vector2d> xy;
+  double z = 0.0;  // m
+};
+[[nodiscard]] StalkSection stalk_section(std::span<const Vec3> points, const RansacEllipseOptions& options,
+                                         const char* who);
 
 // The ellipse of 2-D points (the cross-section), seeded.
 [[nodiscard]] RansacEllipseResult ransac_ellipse_2d(std::span<const Eigen::Vector2d> section,

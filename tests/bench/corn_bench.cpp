@@ -208,18 +208,22 @@ void BM_height_stem_and_extent(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
+// The plant points (stem, leaves, petioles) of `preset`'s first sample
+// scanned by `sensor`: no pot, soil, turntable or room.
+tb::PointCloud synthetic_plant(const char* preset, tb::SensorKind sensor) {
+  tb::SampleOptions o;
+  o.sensor = sensor;
+  const auto s = tb::make_sample(tb::find_preset(preset), 0, 1, o);
+  std::vector<std::size_t> keep;
+  for (std::size_t i = 0; i < s.scan.size(); ++i) {
+    const int l = s.scan.labels[i];
+    if (l == tb::organ::stem || tb::organ::is_leaf(l) || l == tb::organ::petiole) keep.push_back(i);
+  }
+  return s.scan.subset(keep);
+}
+
 void BM_seg_corn_leaf_cut_synthetic(benchmark::State& state) {
-  static const tb::PointCloud plant = [] {
-    tb::SampleOptions o;
-    o.sensor = tb::SensorKind::Ideal;
-    const auto s = tb::make_sample(tb::find_preset("corn-tof-v3"), 0, 1, o);
-    std::vector<std::size_t> keep;
-    for (std::size_t i = 0; i < s.scan.size(); ++i) {
-      const int l = s.scan.labels[i];
-      if (l == tb::organ::stem || tb::organ::is_leaf(l) || l == tb::organ::petiole) keep.push_back(i);
-    }
-    return s.scan.subset(keep);
-  }();
+  static const tb::PointCloud plant = synthetic_plant("corn-tof-v3", tb::SensorKind::Ideal);
   tb::CornLeafCutOptions o;
   o.second_pass = state.range(0) != 0;
   for (auto _ : state) benchmark::DoNotOptimize(tb::corn_leaf_cut(plant.points, o).leaves.size());
@@ -227,17 +231,7 @@ void BM_seg_corn_leaf_cut_synthetic(benchmark::State& state) {
 }
 
 const tb::PointCloud& corn_kinect_plant() {
-  static const tb::PointCloud plant = [] {
-    tb::SampleOptions o;
-    o.sensor = tb::SensorKind::KinectV2;
-    const auto s = tb::make_sample(tb::find_preset("corn-kinect"), 0, 1, o);
-    std::vector<std::size_t> keep;
-    for (std::size_t i = 0; i < s.scan.size(); ++i) {
-      const int l = s.scan.labels[i];
-      if (l == tb::organ::stem || tb::organ::is_leaf(l) || l == tb::organ::petiole) keep.push_back(i);
-    }
-    return s.scan.subset(keep);
-  }();
+  static const tb::PointCloud plant = synthetic_plant("corn-kinect", tb::SensorKind::KinectV2);
   return plant;
 }
 

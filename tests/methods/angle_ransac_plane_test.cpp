@@ -12,6 +12,7 @@
 #include "methods/angle/ransac_plane.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
+#include "support/corn_plants.hpp"
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/scene.hpp"
@@ -20,13 +21,6 @@ using namespace tb;
 using tb::test::message_of;
 
 namespace tb::test {
-struct CornPlant {
-  SyntheticSample sample;
-  PointCloud plant;
-};
-const CornPlant& corn_plant(const std::string& preset, int index, SensorKind sensor, double density);
-std::vector<Vec3> elliptic_cylinder(double a, double b, double angle, Eigen::Vector2d centre, double z0, double z1,
-                                    double dz, int around, double noise = 0.0, std::uint64_t seed = 1);
 
 // A leaf blade: the plane through the stem axis point (0, 0, z0) spanned by
 // t = (sin a, 0, cos a) (a from the vertical axis) and w = (0, 1, 0), for

@@ -12,22 +12,13 @@
 #include "methods/height/corn_height.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
+#include "support/corn_plants.hpp"
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/scene.hpp"
 
 using namespace tb;
 using tb::test::message_of;
-
-namespace tb::test {
-struct CornPlant {
-  SyntheticSample sample;
-  PointCloud plant;
-};
-const CornPlant& corn_plant(const std::string& preset, int index, SensorKind sensor, double density);
-std::vector<Vec3> elliptic_cylinder(double a, double b, double angle, Eigen::Vector2d centre, double z0, double z1,
-                                    double dz, int around, double noise = 0.0, std::uint64_t seed = 1);
-}  // namespace tb::test
 
 namespace {
 

@@ -15,22 +15,13 @@
 
 #include "methods/stage.hpp"
 #include "methods/stage/corn_leaf_cut.hpp"
+#include "support/corn_plants.hpp"
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/scene.hpp"
 
 using namespace tb;
 using tb::test::message_of;
-
-namespace tb::test {
-struct CornPlant {
-  SyntheticSample sample;
-  PointCloud plant;
-};
-const CornPlant& corn_plant(const std::string& preset, int index, SensorKind sensor, double density);
-std::vector<Vec3> elliptic_cylinder(double a, double b, double angle, Eigen::Vector2d centre, double z0, double z1,
-                                    double dz, int around, double noise = 0.0, std::uint64_t seed = 1);
-}  // namespace tb::test
 
 namespace {
 
@@ -147,8 +138,11 @@ TEST(StageCornLeafCut, SecondPassHandsTheOtherLeafsStubBack) {
   // inner corner of the V lies 1.6 cm above it).
   EXPECT_GT(share(a, organ::leaf(1)), 0.99);
   EXPECT_GT(share(b, organ::leaf(2)), 0.99);
-  for (auto i : b)
-    if (c.labels[i] == organ::leaf(1)) EXPECT_LT((c.points[i] - top).norm(), 0.02) << i;
+  for (auto i : b) {
+    if (c.labels[i] == organ::leaf(1)) {
+      EXPECT_LT((c.points[i] - top).norm(), 0.02) << i;
+    }
+  }
   EXPECT_GT(static_cast<double>(moved), 0.9 * static_cast<double>(stub));
   EXPECT_TRUE(std::is_sorted(b.begin(), b.end()));
   EXPECT_EQ(a.size() + b.size(), c.size());

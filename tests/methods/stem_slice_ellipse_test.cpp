@@ -13,6 +13,7 @@
 #include "core/random.hpp"
 #include "methods/method.hpp"
 #include "methods/stem/stem_slice_ellipse.hpp"
+#include "support/corn_plants.hpp"
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/scene.hpp"
@@ -20,14 +21,8 @@
 using namespace tb;
 using tb::test::message_of;
 
+// The shared corn fixtures (support/corn_plants.hpp).
 namespace tb::test {
-
-// A synthetic plant of `preset` scanned by `sensor`, cached; and its
-// plant-only cloud (stem, leaves, petioles: no pot, soil, turntable, wall).
-struct CornPlant {
-  SyntheticSample sample;
-  PointCloud plant;
-};
 
 const CornPlant& corn_plant(const std::string& preset, int index, SensorKind sensor, double density) {
   static std::map<std::tuple<std::string, int, int, double>, CornPlant> cache;
@@ -47,11 +42,8 @@ const CornPlant& corn_plant(const std::string& preset, int index, SensorKind sen
   return cache.emplace(key, std::move(p)).first->second;
 }
 
-// Points on the lateral surface of a vertical elliptic cylinder: semi-axes
-// a >= b, major axis at `angle` rad, centre (cx, cy), z in [z0, z1],
-// rings every `dz`, `around` points per ring, optional isotropic noise.
 std::vector<Vec3> elliptic_cylinder(double a, double b, double angle, Eigen::Vector2d centre, double z0, double z1,
-                                    double dz, int around, double noise = 0.0, std::uint64_t seed = 1) {
+                                    double dz, int around, double noise, std::uint64_t seed) {
   std::vector<Vec3> out;
   Rng rng(seed);
   const double c = std::cos(angle), s = std::sin(angle);
