@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace tb {
 
@@ -19,5 +20,22 @@ enum class LengthUnit { Metre, Centimetre, Millimetre };
 // Parses "m", "cm", "mm" (also "metre"/"meter" spellings); throws tb::Error
 // (Usage) naming the text and the accepted values otherwise.
 [[nodiscard]] LengthUnit parse_length_unit(std::string_view text);
+
+// The one unit table: the unit words of tables, manifests and the command
+// line for lengths, areas, volumes and angles (and "pct" for percentages),
+// with SI per unit and the name shown to a reader.
+struct UnitInfo {
+  std::string_view name;     // "cm2"
+  double si_per_unit;        // 1e-4
+  std::string_view display;  // "cm²"
+  int length_power;          // 1, 2, 3; 0 for angles and percentages
+};
+// Every known unit, lengths first.
+[[nodiscard]] const std::vector<UnitInfo>& unit_table();
+// nullptr when `name` is not a known unit word.
+[[nodiscard]] const UnitInfo* find_unit(std::string_view name) noexcept;
+// SI per one `name`; throws tb::Error (Input) naming the unit and `where`
+// and listing the known ones.
+[[nodiscard]] double si_per_unit(std::string_view name, std::string_view where);
 
 }  // namespace tb

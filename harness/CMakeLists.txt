@@ -8,5 +8,7 @@ target_link_libraries(tb_harness PUBLIC tb_core tb_methods tb_datasets tb_synthe
 
 add_executable(traitbench main.cpp)
 target_link_libraries(traitbench PRIVATE tb_harness tb_warnings CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json)
-# Reports name the commit they were made from (harness/experiment.cpp).
-target_compile_definitions(tb_harness PRIVATE TRAITBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Reports name the commit they were made from: the source folder, in one
+# file only (an absolute path in every compile command defeats ccache
+# between checkouts).
+set_source_files_properties(build_info.cpp PROPERTIES COMPILE_DEFINITIONS TRAITBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,4 +1,6 @@
 #include "harness/experiment.hpp"
+
+#include "harness/build_info.hpp"
 #include "harness/pipeline.hpp"
 #include "methods/stage.hpp"
 
@@ -149,7 +151,7 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
     c.segmentation_md = segmentation_table(pr);
     c.registration_md = registration_table(pr);
   } else {
-    c.run = run_methods(ds, builtin_registry().match(e.methods), ro);
+    c.run = run_methods(ds, builtin_methods().match(e.methods), ro);
   }
   c.summary = write_run_outputs(dir / "run", c.run, rc);
   return c;
@@ -477,15 +479,11 @@ std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Confi
 }  // namespace
 
 std::string source_commit() {
-#ifdef TRAITBENCH_SOURCE_DIR
-  const std::string dir = TRAITBENCH_SOURCE_DIR;
+  const std::string dir = build_source_dir();
   const std::string head = run_capture("git -C '" + dir + "' rev-parse --short=12 HEAD 2>/dev/null");
   if (head.empty()) return "unknown";
   const std::string dirty = run_capture("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null");
   return dirty.empty() ? head : head + "+uncommitted";
-#else
-  return "unknown";
-#endif
 }
 
 ExperimentSpec read_experiment(const fs::path& path) {
@@ -518,7 +516,7 @@ ExperimentSpec read_experiment(const fs::path& path) {
   if (e.plant_cloud != "scene" && e.plant_cloud != "organs")
     bad(path, "plant_cloud", "'" + e.plant_cloud + "' (known: scene, organs)");
   e.methods = get<std::string>(root, "methods", path, "*");
-  (void)builtin_registry().match(e.methods);
+  (void)builtin_methods().match(e.methods);
   e.pipeline = get<std::string>(root, "pipeline", path, "");
   if (!e.pipeline.empty()) {
     if (root["methods"]) bad(path, "pipeline", "given with methods: a pipeline names its own methods");
@@ -541,7 +539,7 @@ ExperimentSpec read_experiment(const fs::path& path) {
   const auto options_of = [&](const std::string& id, const std::string& key) -> const std::vector<OptionSpec>& {
     if (!e.pipeline.empty())
       if (const Stage* st = builtin_stages().find(id)) return st->options;
-    const Method* m = builtin_registry().find(id);
+    const Method* m = builtin_methods().find(id);
     if (!m) bad(path, key, e.pipeline.empty() ? "unknown method id" : "unknown method or stage id");
     return m->options;
   };
@@ -576,7 +574,7 @@ ExperimentSpec read_experiment(const fs::path& path) {
       for (const auto& [from, to] : ps.traits)
         if (!find_trait(to)) bad(path, "published.traits." + from, "unknown trait '" + to + "'");
       for (const auto& [trait, method] : ps.methods)
-        if (!builtin_registry().find(method)) bad(path, "published.methods." + trait, "unknown method '" + method + "'");
+        if (!builtin_methods().find(method)) bad(path, "published.methods." + trait, "unknown method '" + method + "'");
       ps.unit = get<std::string>(p, "unit", path, "");
       ps.unit_column = get<std::string>(p, "unit_column", path, "");
       if (!ps.unit.empty()) (void)si_per_unit(ps.unit, path.string());
@@ -626,9 +624,9 @@ ExperimentSpec read_experiment(const fs::path& path) {
       for (const auto& [from, to] : r.traits)
         if (!find_trait(to)) bad(path, "rows.traits." + from, "unknown trait '" + to + "'");
       for (const auto& [trait, method] : r.methods)
-        if (!builtin_registry().find(method)) bad(path, "rows.methods." + trait, "unknown method '" + method + "'");
+        if (!builtin_methods().find(method)) bad(path, "rows.methods." + trait, "unknown method '" + method + "'");
       for (const auto& [method, cols] : r.columns)
-        if (!builtin_registry().find(method)) bad(path, "rows.columns." + method, "unknown method");
+        if (!builtin_methods().find(method)) bad(path, "rows.columns." + method, "unknown method");
       if (!r.columns.empty() && r.trait.empty()) bad(path, "rows.columns", "needs rows.trait (the table's one trait)");
       if (r.columns.empty() && r.methods.empty()) bad(path, "rows", "needs methods (trait -> method) or columns");
       e.rows.push_back(std::move(r));
@@ -691,7 +689,7 @@ ExperimentSpec read_experiment(const fs::path& path) {
           for (const auto& st : pl.steps)
             if (st.stage == s.method) specs = &builtin_stages().get(st.stage).options;
           for (const auto& m : pl.measures)
-            if (m.method == s.method) specs = &builtin_registry().get(m.method).options;
+            if (m.method == s.method) specs = &builtin_methods().get(m.method).options;
           if (!specs) bad(path, key + ".method", fmt::format("'{}' is neither a stage nor a method of pipeline {}", s.method, e.pipeline));
           if (std::none_of(specs->begin(), specs->end(), [&](const OptionSpec& o) { return o.key == s.option; }))
             bad(path, key + ".option", fmt::format("{} has no option '{}'", s.method, s.option));
@@ -707,7 +705,7 @@ ExperimentSpec read_experiment(const fs::path& path) {
           e.sweeps.push_back(std::move(s));
           continue;
         }
-        const auto methods = builtin_registry().match(s.method);
+        const auto methods = builtin_methods().match(s.method);
         for (const Method* m : methods) {
           const bool has = std::any_of(m->options.begin(), m->options.end(),
                                        [&](const OptionSpec& o) { return o.key == s.option; });
@@ -828,7 +826,7 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
         RunOptions ro;
         ro.seed = e.seed;
         ro.jobs = ctx.jobs;
-        const auto methods = builtin_registry().match(sw.method);
+        const auto methods = builtin_methods().match(sw.method);
         // The settings of the swept methods only (a run refuses settings
         // for methods it does not run).
         const auto swept = [&](const std::string& id) {

@@ -27,6 +27,7 @@
 #include "datasets/manifest.hpp"
 #include "datasets/read.hpp"
 #include "harness/audit.hpp"
+#include "harness/catalogue_docs.hpp"
 #include "harness/compare.hpp"
 #include "harness/experiment.hpp"
 #include "harness/merge.hpp"
@@ -52,13 +53,11 @@ std::string join_args(int argc, char** argv) {
   return s;
 }
 
-int list(const std::string& what) {
+int list(const std::string& what, bool with_options) {
   if (what == "methods") {
-    for (const auto* m : builtin_registry().all()) {
-      std::string traits;
-      for (auto t : m->traits) traits += (traits.empty() ? "" : ",") + std::string(trait_id(t));
-      fmt::print("{}\t{}\t{}\t{}\n", m->id, level_name(m->level), traits, m->citation.text());
-    }
+    fmt::print("{}", methods_listing(with_options));
+  } else if (what == "docs") {
+    fmt::print("{}", catalogue_markdown());
   } else if (what == "traits") {
     for (const auto& t : all_traits())
       fmt::print("{}\t{}\t{}\t{}\n", t.id, si_unit(t.quantity), level_name(t.level), t.definition);
@@ -68,7 +67,7 @@ int list(const std::string& what) {
   } else if (what == "presets") {
     for (const auto& p : all_presets()) fmt::print("{}\t{}\n", p.name, p.description);
   } else if (what == "stages") {
-    for (const auto* s : builtin_stages().all()) fmt::print("{}\t{}\t{}\n", s->id, s->citation.text(), s->summary);
+    fmt::print("{}", stages_listing(with_options));
   } else if (what == "pipelines") {
     for (const auto& p : builtin_pipelines()) {
       std::string steps;
@@ -78,7 +77,7 @@ int list(const std::string& what) {
       fmt::print("{}\t{}\t{}\t{}\t{}\n", p.name, level_name(p.level), steps, methods, p.citation.text());
     }
   } else {
-    fail_usage(fmt::format("list: unknown topic '{}' (known: methods, traits, metrics, presets, stages, pipelines)",
+    fail_usage(fmt::format("list: unknown topic '{}' (known: methods, traits, metrics, presets, stages, pipelines, docs)",
                            what));
   }
   return 0;
@@ -98,7 +97,7 @@ std::uint64_t parse_seed(const std::string& text, const char* option) {
 }
 
 int measure(const MeasureArgs& a) {
-  const Method& method = builtin_registry().get(a.method);
+  const Method& method = builtin_methods().get(a.method);
   MethodCall call;
   for (const auto& s : a.sets) add_setting(call.settings, s);
   validate_settings(method.id, method.options, call.settings);
@@ -176,7 +175,7 @@ int run_pipeline_command(const RunArgs& a, const std::string& command_line) {
         }
     };
     for (const auto& st : p.steps) offer(st.stage, builtin_stages().get(st.stage).options);
-    for (const auto& m : p.measures) offer(m.method, builtin_registry().get(m.method).options);
+    for (const auto& m : p.measures) offer(m.method, builtin_methods().get(m.method).options);
     if (!used) fail_usage(fmt::format("--set {}: no stage or method of pipeline {} has an option '{}'", s, p.name, key));
   }
   Dataset ds = read_dataset(a.dataset);
@@ -207,7 +206,7 @@ int run_pipeline_command(const RunArgs& a, const std::string& command_line) {
 
 int run(const RunArgs& a, const std::string& command_line) {
   if (!a.pipeline.empty()) return run_pipeline_command(a, command_line);
-  const Registry& reg = builtin_registry();
+  const MethodCatalogue& reg = builtin_methods();
   const auto methods = reg.match(a.methods);
   RunOptions opts;
   opts.seed = parse_seed(a.seed, "--seed");
@@ -286,7 +285,9 @@ int main(int argc, char** argv) {
 
   auto* list_cmd = app.add_subcommand("list", "list methods, traits or metrics");
   std::string topic;
-  list_cmd->add_option("topic", topic, "methods | traits | metrics | presets | stages | pipelines")->required();
+  list_cmd->add_option("topic", topic, "methods | traits | metrics | presets | stages | pipelines | docs")->required();
+  bool list_options = false;
+  list_cmd->add_flag("--options", list_options, "methods, stages: each option's type, default, range, unit, meaning, source");
 
   auto* measure_cmd = app.add_subcommand("measure", "run one method on one file, print one JSON object");
   MeasureArgs ma;
@@ -403,7 +404,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    if (list_cmd->parsed()) return list(topic);
+    if (list_cmd->parsed()) return list(topic, list_options);
     if (measure_cmd->parsed()) return measure(ma);
     if (run_cmd->parsed()) return run(ra, join_args(argc, argv));
     if (synth_cmd->parsed()) {

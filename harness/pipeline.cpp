@@ -325,7 +325,7 @@ const Pipeline& find_pipeline(const std::string& name) {
   fail_usage(fmt::format("unknown pipeline '{}' (known: {})", name, known_names()));
 }
 
-void validate_pipeline(const Pipeline& p, const StageRegistry& stages, const Registry& methods) {
+void validate_pipeline(const Pipeline& p, const StageCatalogue& stages, const MethodCatalogue& methods) {
   if (p.steps.empty()) fail_usage(fmt::format("pipeline {}: no stages", p.name));
   for (std::size_t i = 0; i < p.steps.size(); ++i) {
     const auto& step = p.steps[i];
@@ -352,8 +352,8 @@ void validate_pipeline(const Pipeline& p, const StageRegistry& stages, const Reg
 
 PipelineResult run_pipeline(const Pipeline& p, const Dataset& dataset, const PipelineOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const StageRegistry& stage_registry = builtin_stages();
-  const Registry& method_registry = builtin_registry();
+  const StageCatalogue& stage_registry = builtin_stages();
+  const MethodCatalogue& method_registry = builtin_methods();
   validate_pipeline(p, stage_registry, method_registry);
   std::vector<const Stage*> stages;
   for (const auto& s : p.steps) stages.push_back(&stage_registry.get(s.stage));

@@ -82,7 +82,7 @@ struct Pipeline {
 
 // Every stage and method exists and every setting is valid for it; throws
 // tb::Error (Usage) naming the pipeline, the step and the problem.
-void validate_pipeline(const Pipeline& pipeline, const StageRegistry& stages, const Registry& methods);
+void validate_pipeline(const Pipeline& pipeline, const StageCatalogue& stages, const MethodCatalogue& methods);
 
 struct PipelineOptions {
   std::uint64_t seed = 1;

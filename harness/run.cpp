@@ -35,7 +35,7 @@ MethodOutcome run_one(const Method& method, const Sample& sample, const MethodCa
         out.error = fmt::format("{}: produced a non-finite {} ({})", method.id, trait_id(trait), value);
       }
   } catch (const std::exception& e) {
-    out.error = e.what();
+    out.error = with_owner(method.id, e.what());
   } catch (...) {
     out.error = method.id + ": unknown exception";
   }

@@ -1,9 +1,10 @@
 // The interface of a processing stage: one step that turns raw scans into
 // what methods measure (methods.md, "Stages that turn raw scans into
 // leaves"): filters, segmentation, registration, smoothing. A stage has the
-// same discipline as a method: an id (family prefix: `filter.`, `seg.`,
-// `reg.`, `smooth.`), its paper and section, options with the paper's
-// defaults and ranges, and clear errors naming itself and the value.
+// same discipline as a method: an id (`fam.name`: `filter.`, `seg.`, `reg.`,
+// `smooth.`, living in methods/stage/fam/name.{hpp,cpp}), its paper and
+// section, options declared once (methods/options.hpp) and clear errors
+// naming the value (the harness prefixes the stage id).
 //
 // A stage edits a Sample in place: it may replace `cloud` (the points the
 // next stage and the methods see: after a segmentation, the plant) and put
@@ -13,17 +14,20 @@
 // points they belong to, so that a synthetic sample's true labels can score
 // a segmentation afterwards.
 //
-// A pipeline (issue 6) is a named sequence of stages, each with settings,
-// followed by methods; stages are registered explicitly, like methods.
+// A pipeline (harness/pipeline.hpp) is a named sequence of stages, each with
+// settings, followed by methods; methods/stage/catalogue.cpp lists every
+// stage.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/sample.hpp"
+#include "methods/catalogue.hpp"
 #include "methods/method.hpp"
 #include "methods/options.hpp"
 
@@ -57,35 +61,54 @@ struct StageReport {
   std::map<std::string, double> values;  // SI; named diagnostics
 };
 
-struct Stage {
+// What a stage is, apart from its options and its function.
+struct StageInfo {
   std::string id;
   Citation citation;
   std::string summary;               // one line: what it does
-  std::vector<OptionSpec> options;   // with defaults and ranges
   bool deterministic = true;         // same sample + seed -> same result
-  // Throws tb::Error naming the stage and the value it declined.
+};
+
+struct Stage : StageInfo {
+  std::vector<OptionSpec> options;   // from the options struct's table()
+  // Throws tb::Error naming the value it declined.
   std::function<void(Sample&, const StageCall&, StageReport&)> apply;
 };
 
-class StageRegistry {
- public:
-  // Throws tb::Error (Usage) on a duplicate id or an incomplete stage.
-  void add(Stage stage);
-  // Throws tb::Error (Usage) listing the known ids when `id` is unknown.
-  [[nodiscard]] const Stage& get(const std::string& id) const;
-  [[nodiscard]] const Stage* find(const std::string& id) const noexcept;
-  [[nodiscard]] std::vector<const Stage*> all() const;
+// The catalogue entry of a typed stage: `fn(Sample&, const Opts&,
+// StageReport&)` or `fn(Sample&, const Opts&, std::uint64_t seed,
+// StageReport&)`; the options come from Opts::table(), bound from the call's
+// settings.
+template <class Opts, class Fn>
+[[nodiscard]] Stage make_stage(StageInfo info, Fn fn) {
+  Stage s;
+  static_cast<StageInfo&>(s) = std::move(info);
+  s.options = Opts::table().specs();
+  s.apply = [fn = std::move(fn)](Sample& sample, const StageCall& call, StageReport& report) {
+    const Opts options = Opts::table().apply(call.settings);
+    if constexpr (std::is_invocable_v<const Fn&, Sample&, const Opts&, std::uint64_t, StageReport&>)
+      fn(sample, options, call.seed, report);
+    else
+      fn(sample, options, report);
+  };
+  return s;
+}
 
- private:
-  std::map<std::string, Stage> stages_;
+// Throws tb::Error (Usage) when a stage has no apply function or no
+// citation (Catalogue::add calls it).
+void check_entry(const Stage& stage);
+
+class StageCatalogue : public Catalogue<Stage> {
+ public:
+  StageCatalogue() : Catalogue("stage") {}
 };
 
-// The registry with every built-in stage.
-[[nodiscard]] const StageRegistry& builtin_stages();
-void register_builtin_stages(StageRegistry& registry);
+// Every built-in stage (methods/stage/catalogue.cpp).
+[[nodiscard]] const StageCatalogue& builtin_stages();
 
 // Runs one stage: validates the settings against its options first, then
-// applies it. Throws what the stage throws.
+// applies it. Throws what the stage throws, its message prefixed with the
+// stage id.
 StageReport apply_stage(const Stage& stage, Sample& sample, const StageCall& call);
 
 }  // namespace tb

@@ -9,26 +9,11 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/organ.hpp"
 
 namespace tb {
 
-// Organ labels written in every synthetic point cloud's label column. They
-// follow the convention of the labelled maize scans in ../shared/data/real
-// (1 = stem, k >= 2 = leaf k - 1, leaves counted from the bottom); every
-// other part is negative, the petioles included (the papers exclude them
-// from blade traits, and they are not stem either).
-namespace organ {
-constexpr int background = -1;  // nothing of the plant set-up (walls, floor), and flying pixels into it
-constexpr int pot = -2;
-constexpr int soil = -3;
-constexpr int turntable = -4;
-constexpr int petiole = -5;
-constexpr int stem = 1;
-// Label of leaf `index` (1-based, from the bottom).
-constexpr int leaf(int index) { return 1 + index; }
-constexpr bool is_leaf(int label) { return label >= 2; }
-constexpr int leaf_index(int label) { return label - 1; }
-}  // namespace organ
+// Organ labels: core/organ.hpp (namespace organ).
 
 struct Material {
   std::string name;          // "leaf", "stem", "soil", "pot", "turntable", "background"

@@ -1,13 +1,16 @@
 include(GoogleTest)
 # One test binary, tests mirroring the source folders (tests/<folder>/<name>_test.cpp).
-file(GLOB TB_TEST_SOURCES CONFIGURE_DEPENDS */*_test.cpp)
-add_executable(tb_tests ${TB_TEST_SOURCES})
+file(GLOB_RECURSE TB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(FILTER TB_TEST_SOURCES EXCLUDE REGEX "/(bench|fuzz)/")
+add_executable(tb_tests ${TB_TEST_SOURCES} support/paths.cpp)
 target_link_libraries(tb_tests PRIVATE tb_harness tb_warnings GTest::gtest_main fmt::fmt
   nlohmann_json::nlohmann_json tb_pcl)
 # The CLI tests run the real binary.
 add_dependencies(tb_tests traitbench)
-target_compile_definitions(tb_tests PRIVATE TRAITBENCH_BINARY="$<TARGET_FILE:traitbench>"
-  TRAITBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Absolute paths in one file only (support/paths.cpp): ccache shares every
+# other test object between checkouts.
+set_source_files_properties(support/paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TRAITBENCH_BINARY=\"$<TARGET_FILE:traitbench>\";TRAITBENCH_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_include_directories(tb_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(tb_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

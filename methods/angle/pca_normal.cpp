@@ -12,22 +12,18 @@ PcaNormalResult angle_pca_normal(const PointCloud& leaf, const Vec3& up, const P
   return {inclination_deg(frame.axis(2), up), frame.axis(2)};
 }
 
-void register_angle_pca_normal(Registry& registry) {
-  static const OptionBinder<PcaNormalOptions> binder;
-  Method m;
-  m.id = kId;
-  m.level = Level::Leaf;
-  m.traits = {Trait::LeafInclination};
-  m.citation = {"mvs-ornamentals", "II-G-2, Fig. 8f"};
-  m.summary = "angle between the PCA normal (least-variance axis) and the zenith";
-  m.options = binder.specs();
-  m.measure = [](const Sample& s, const MethodCall& call) {
-    const auto r = angle_pca_normal(s.cloud, s.frame.up, binder.apply(kId, call.settings));
-    Measurement out;
-    out.values[Trait::LeafInclination] = r.leaf_inclination;
-    return out;
-  };
-  registry.add(std::move(m));
+Method angle_pca_normal_method() {
+  return make_method<PcaNormalOptions>(
+      {.id = kId,
+       .level = Level::Leaf,
+       .traits = {Trait::LeafInclination},
+       .citation = {"mvs-ornamentals", "II-G-2, Fig. 8f"},
+       .summary = "angle between the PCA normal (least-variance axis) and the zenith"},
+      [](const Sample& s, const PcaNormalOptions& o) {
+        Measurement out;
+        out.values[Trait::LeafInclination] = angle_pca_normal(s.cloud, s.frame.up, o).leaf_inclination;
+        return out;
+      });
 }
 
 }  // namespace tb

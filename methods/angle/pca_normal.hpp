@@ -17,7 +17,7 @@
 
 namespace tb {
 
-struct PcaNormalOptions {};  // the paper's method has no parameters
+using PcaNormalOptions = NoOptions;  // the paper's method has no parameters
 
 struct PcaNormalResult {
   double leaf_inclination = 0.0;  // deg, 0-90
@@ -27,6 +27,7 @@ struct PcaNormalResult {
 [[nodiscard]] PcaNormalResult angle_pca_normal(const PointCloud& leaf, const Vec3& up,
                                                const PcaNormalOptions& options = {});
 
-void register_angle_pca_normal(Registry& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method angle_pca_normal_method();
 
 }  // namespace tb

@@ -119,7 +119,7 @@ const OptionBinder<RansacPlaneOptions>& binder() {
 
 }  // namespace
 
-void register_angle_ransac_plane(Registry& registry) {
+void register_angle_ransac_plane(MethodCatalogue& registry) {
   Method m;
   m.id = kId;
   m.level = Level::Leaf;

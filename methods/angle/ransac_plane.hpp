@@ -43,7 +43,7 @@
 
 namespace tb {
 
-class Registry;
+class MethodCatalogue;
 
 struct RansacPlaneOptions {
   double radius = 0.05;            // m, leaf points this close to the stem axis, (0, 10] (corn-tof 3.4)
@@ -70,6 +70,6 @@ struct RansacPlaneResult {
 // Number of RANSAC iterations k for inlier ratio w (corn-tof 2.4.3), capped.
 [[nodiscard]] double ransac_iterations(double probability, double inlier_ratio, int max_iterations);
 
-void register_angle_ransac_plane(Registry& registry);
+void register_angle_ransac_plane(MethodCatalogue& registry);
 
 }  // namespace tb

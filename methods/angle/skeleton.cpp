@@ -118,7 +118,7 @@ const OptionBinder<SkeletonAngleOptions>& binder() {
 
 }  // namespace
 
-void register_angle_skeleton(Registry& registry) {
+void register_angle_skeleton(MethodCatalogue& registry) {
   Method m;
   m.id = kId;
   m.level = Level::Leaf;

@@ -35,7 +35,7 @@
 
 namespace tb {
 
-class Registry;
+class MethodCatalogue;
 
 struct SkeletonAngleOptions {
   int neighbours = 8;           // k of the kNN graph, [1, 100] (ours)
@@ -56,6 +56,6 @@ struct SkeletonAngleResult {
 [[nodiscard]] SkeletonAngleResult angle_skeleton(std::span<const Vec3> leaf, const Line3& axis,
                                                  const SkeletonAngleOptions& options = {});
 
-void register_angle_skeleton(Registry& registry);
+void register_angle_skeleton(MethodCatalogue& registry);
 
 }  // namespace tb

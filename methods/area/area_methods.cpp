@@ -13,7 +13,7 @@
 
 namespace tb {
 
-void register_area_leaf_methods(Registry& registry) {
+void register_area_leaf_methods(MethodCatalogue& registry) {
   register_area_gpt_mesh(registry);
   register_perimeter_boundary_edges(registry);
   register_area_projection_2d(registry);

@@ -198,7 +198,7 @@ BoundaryEdgesResult perimeter_boundary_edges(const PointCloud& leaf, const GptMe
   return r;
 }
 
-void register_perimeter_boundary_edges(Registry& registry) {
+void register_perimeter_boundary_edges(MethodCatalogue& registry) {
   static const OptionBinder<GptMeshOptions> binder = [] {
     OptionBinder<GptMeshOptions> b;
     bind_gpt_options(b);

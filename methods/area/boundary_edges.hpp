@@ -81,6 +81,6 @@ struct BoundaryEdgesResult {
 
 [[nodiscard]] BoundaryEdgesResult perimeter_boundary_edges(const PointCloud& leaf, const GptMeshOptions& options = {});
 
-void register_perimeter_boundary_edges(Registry& registry);
+void register_perimeter_boundary_edges(MethodCatalogue& registry);
 
 }  // namespace tb

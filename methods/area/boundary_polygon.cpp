@@ -45,7 +45,7 @@ AreaBoundaryPolygonResult area_boundary_polygon(const PointCloud& leaf, const Bo
   return {r.leaf_area, r.strip_width, r.strips};
 }
 
-void register_area_boundary_polygon(Registry& registry) {
+void register_area_boundary_polygon(MethodCatalogue& registry) {
   Method m;
   m.id = kId;
   m.level = Level::Leaf;

@@ -69,6 +69,6 @@ struct AreaBoundaryPolygonResult {
 [[nodiscard]] AreaBoundaryPolygonResult area_boundary_polygon(const PointCloud& leaf,
                                                               const BoundaryPolygonOptions& options = {});
 
-void register_area_boundary_polygon(Registry& registry);
+void register_area_boundary_polygon(MethodCatalogue& registry);
 
 }  // namespace tb

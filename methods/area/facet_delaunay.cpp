@@ -503,7 +503,7 @@ FacetDelaunayResult area_facet_delaunay(const PointCloud& leaf, const FacetDelau
   return result;
 }
 
-void register_area_facet_delaunay(Registry& registry) {
+void register_area_facet_delaunay(MethodCatalogue& registry) {
   Method m;
   m.id = kId;
   m.level = Level::Leaf;

@@ -141,6 +141,6 @@ struct FacetDelaunayResult {
 // p onto the unit vector q.
 [[nodiscard]] Eigen::Matrix3d rodrigues_rotation(const Vec3& p, const Vec3& q);
 
-void register_area_facet_delaunay(Registry& registry);
+void register_area_facet_delaunay(MethodCatalogue& registry);
 
 }  // namespace tb

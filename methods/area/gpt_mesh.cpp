@@ -273,7 +273,7 @@ GptMeshResult area_gpt_mesh(const PointCloud& leaf, const GptMeshOptions& option
   return gpt_mesh(leaf, options, kId);
 }
 
-void register_area_gpt_mesh(Registry& registry) {
+void register_area_gpt_mesh(MethodCatalogue& registry) {
   static const OptionBinder<GptMeshOptions> binder = [] {
     OptionBinder<GptMeshOptions> b;
     bind_gpt_options(b);

@@ -115,6 +115,6 @@ struct GptMeshResult {
 // Describes the options once for every method that meshes with GPT.
 void bind_gpt_options(OptionBinder<GptMeshOptions>& binder);
 
-void register_area_gpt_mesh(Registry& registry);
+void register_area_gpt_mesh(MethodCatalogue& registry);
 
 }  // namespace tb

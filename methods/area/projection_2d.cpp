@@ -106,7 +106,7 @@ Projection2dResult area_projection_2d(const PointCloud& leaf, const Projection2d
   return r;
 }
 
-void register_area_projection_2d(Registry& registry) {
+void register_area_projection_2d(MethodCatalogue& registry) {
   Method m;
   m.id = kId;
   m.level = Level::Leaf;

@@ -84,6 +84,6 @@ struct Projection2dResult {
 // options out of range, and when the alpha shape encloses no triangle.
 [[nodiscard]] Projection2dResult area_projection_2d(const PointCloud& leaf, const Projection2dOptions& options = {});
 
-void register_area_projection_2d(Registry& registry);
+void register_area_projection_2d(MethodCatalogue& registry);
 
 }  // namespace tb

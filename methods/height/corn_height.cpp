@@ -119,7 +119,7 @@ const OptionBinder<HeightExtentOptions>& extent_binder() {
 
 }  // namespace
 
-void register_height_corn(Registry& registry) {
+void register_height_corn(MethodCatalogue& registry) {
   {
     Method m;
     m.id = kStem;

@@ -46,7 +46,7 @@
 
 namespace tb {
 
-class Registry;
+class MethodCatalogue;
 
 struct StemHeightOptions {
   bool use_labels = false;      // no leaf parts: take the true organ labels (ours)
@@ -85,6 +85,6 @@ struct HeightExtentResult {
                                                const HeightExtentOptions& options = {});
 
 // height.stem and height.extent (plant level).
-void register_height_corn(Registry& registry);
+void register_height_corn(MethodCatalogue& registry);
 
 }  // namespace tb

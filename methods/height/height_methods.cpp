@@ -5,6 +5,6 @@
 
 namespace tb {
 
-void register_height_methods(Registry& registry) { register_height_lettuce(registry); }
+void register_height_methods(MethodCatalogue& registry) { register_height_lettuce(registry); }
 
 }  // namespace tb

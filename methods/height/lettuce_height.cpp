@@ -139,12 +139,12 @@ Method height_method(const char* id, Trait trait, const char* section, const cha
 
 }  // namespace
 
-void register_height_lettuce(Registry& registry) {
+void register_height_lettuce(MethodCatalogue& registry) {
   {
     Method m = height_method("height.relative", Trait::HeightRelative, "2.6.1, Figure 7",
                              "greatest z of the plant: pot bottom (turntable, z = 0) to the plant's top");
     m.measure = [](const Sample& sample, const MethodCall& call) {
-      check_known_keys("height.relative", {}, call.settings);
+      check_known_keys({}, call.settings);
       Measurement out;
       std::optional<Sample> owned;
       const Sample& s = prepared(sample, "height.relative", false, owned, out.notes);
@@ -176,7 +176,7 @@ void register_height_lettuce(Registry& registry) {
     Method m = height_method("height.absolute_plant_bottom", Trait::HeightAbsolute, "2.6.1, eq. 9",
                              "relative height minus the least z of the in-pot plant points");
     m.measure = [](const Sample& sample, const MethodCall& call) {
-      check_known_keys("height.absolute_plant_bottom", {}, call.settings);
+      check_known_keys({}, call.settings);
       Measurement out;
       std::optional<Sample> owned;
       const Sample& s = prepared(sample, "height.absolute_plant_bottom", true, owned, out.notes);

@@ -31,7 +31,7 @@
 
 namespace tb {
 
-class Registry;
+class MethodCatalogue;
 
 struct HeightAbsoluteSoilOptions {
   int min_soil_points = 10;  // MinSoilPoints, fewest soil points for eq. 8, [1, 1e9] (lettuce-kinect 2.6.1, Table 2)
@@ -58,6 +58,6 @@ struct LettuceHeight {
 // seg.pot_cone run on a copy with their defaults, said in the notes;
 // height.relative on an uncoloured cloud without parts takes the whole
 // cloud as the plant, and says so. The frame must be z up.
-void register_height_lettuce(Registry& registry);
+void register_height_lettuce(MethodCatalogue& registry);
 
 }  // namespace tb

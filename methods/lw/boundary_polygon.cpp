@@ -96,7 +96,7 @@ BoundaryPolygonResult lw_boundary_polygon(const PointCloud& leaf, const Boundary
   return r;
 }
 
-void register_lw_boundary_polygon(Registry& registry) {
+void register_lw_boundary_polygon(MethodCatalogue& registry) {
   Method m;
   m.id = kId;
   m.level = Level::Leaf;

@@ -77,6 +77,6 @@ struct BoundaryPolygonResult {
 [[nodiscard]] BoundaryPolygonResult lw_boundary_polygon(const PointCloud& leaf,
                                                         const BoundaryPolygonOptions& options = {});
 
-void register_lw_boundary_polygon(Registry& registry);
+void register_lw_boundary_polygon(MethodCatalogue& registry);
 
 }  // namespace tb

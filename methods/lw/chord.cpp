@@ -35,7 +35,7 @@ ChordResult lw_chord(const Sample& leaf, const ChordOptions& options) {
   return r;
 }
 
-void register_lw_chord(Registry& registry) {
+void register_lw_chord(MethodCatalogue& registry) {
   Method m;
   m.id = kId;
   m.level = Level::Leaf;

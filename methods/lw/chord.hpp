@@ -36,6 +36,6 @@ struct ChordResult {
 
 [[nodiscard]] ChordResult lw_chord(const Sample& leaf, const ChordOptions& options = {});
 
-void register_lw_chord(Registry& registry);
+void register_lw_chord(MethodCatalogue& registry);
 
 }  // namespace tb

@@ -56,7 +56,7 @@ CrossSectionResult lw_cross_section(const Sample& leaf, const CrossSectionOption
   return r;
 }
 
-void register_lw_cross_section(Registry& registry) {
+void register_lw_cross_section(MethodCatalogue& registry) {
   Method m;
   m.id = kId;
   m.level = Level::Leaf;

@@ -59,6 +59,6 @@ struct CrossSectionResult {
 
 [[nodiscard]] CrossSectionResult lw_cross_section(const Sample& leaf, const CrossSectionOptions& options = {});
 
-void register_lw_cross_section(Registry& registry);
+void register_lw_cross_section(MethodCatalogue& registry);
 
 }  // namespace tb

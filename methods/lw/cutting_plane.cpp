@@ -128,7 +128,7 @@ CuttingPlaneResult lw_cutting_plane(const Sample& leaf, const CuttingPlaneOption
   return r;
 }
 
-void register_lw_cutting_plane(Registry& registry) {
+void register_lw_cutting_plane(MethodCatalogue& registry) {
   Method m;
   m.id = kId;
   m.level = Level::Leaf;

@@ -90,6 +90,6 @@ struct CuttingPlaneResult {
 
 [[nodiscard]] CuttingPlaneResult lw_cutting_plane(const Sample& leaf, const CuttingPlaneOptions& options = {});
 
-void register_lw_cutting_plane(Registry& registry);
+void register_lw_cutting_plane(MethodCatalogue& registry);
 
 }  // namespace tb

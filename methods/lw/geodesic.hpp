@@ -170,6 +170,6 @@ struct GeodesicGraph {
 // symmetrically near the ends, which stay fixed).
 [[nodiscard]] std::vector<Vec3> moving_average(std::span<const Vec3> polyline, int half_window);
 
-void register_lw_geodesic_methods(Registry& registry);
+void register_lw_geodesic_methods(MethodCatalogue& registry);
 
 }  // namespace tb

@@ -44,7 +44,7 @@ std::string graph_note(const GeodesicOptions& o) {
                               : fmt::format("graph: symmetric {}-NN", o.neighbours);
 }
 
-void add_plain(Registry& registry, const char* id, const char* summary,
+void add_plain(MethodCatalogue& registry, const char* id, const char* summary,
                GeodesicResult (*fn)(const Sample&, const GeodesicOptions&)) {
   static const OptionBinder<GeodesicOptions> binder = [] {
     OptionBinder<GeodesicOptions> b;
@@ -67,7 +67,7 @@ void add_plain(Registry& registry, const char* id, const char* summary,
 
 }  // namespace
 
-void register_lw_geodesic_methods(Registry& registry) {
+void register_lw_geodesic_methods(MethodCatalogue& registry) {
   add_plain(registry, "lw.geodesic_dijkstra",
             "shortest path between the key points over a kNN graph of the points, Dijkstra (zigzags through noise)",
             &lw_geodesic_dijkstra);

@@ -13,23 +13,21 @@ PcaBoxResult lw_pca_box(const PointCloud& leaf, const PcaBoxOptions&) {
   return {ext(0), ext(1), ext(2)};
 }
 
-void register_lw_pca_box(Registry& registry) {
-  static const OptionBinder<PcaBoxOptions> binder;
-  Method m;
-  m.id = kId;
-  m.level = Level::Leaf;
-  m.traits = {Trait::LeafLength, Trait::LeafWidth};
-  m.citation = {"mvs-ornamentals", "II-G-2, Fig. 8, eq. 5-6"};
-  m.summary = "sides of the PCA-aligned bounding box (the chord on a bent leaf)";
-  m.options = binder.specs();
-  m.measure = [](const Sample& s, const MethodCall& call) {
-    const auto r = lw_pca_box(s.cloud, binder.apply(kId, call.settings));
-    Measurement out;
-    out.values[Trait::LeafLength] = r.leaf_length;
-    out.values[Trait::LeafWidth] = r.leaf_width;
-    return out;
-  };
-  registry.add(std::move(m));
+Method lw_pca_box_method() {
+  return make_method<PcaBoxOptions>(
+      {.id = kId,
+       .level = Level::Leaf,
+       .traits = {Trait::LeafLength, Trait::LeafWidth},
+       .citation = {"mvs-ornamentals", "II-G-2, Fig. 8, eq. 5-6"},
+       .summary = "sides of the PCA-aligned bounding box (the chord on a bent leaf)"},
+      [](const Sample& s, const PcaBoxOptions& o) {
+        const auto r = lw_pca_box(s.cloud, o);
+        Measurement out;
+        out.values[Trait::LeafLength] = r.leaf_length;
+        out.values[Trait::LeafWidth] = r.leaf_width;
+        out.details["thickness_m"] = r.thickness;
+        return out;
+      });
 }
 
 }  // namespace tb

@@ -21,7 +21,7 @@
 
 namespace tb {
 
-struct PcaBoxOptions {};  // the paper's method has no parameters
+using PcaBoxOptions = NoOptions;  // the paper's method has no parameters
 
 struct PcaBoxResult {
   double leaf_length = 0.0;  // m, box side along the first principal axis
@@ -31,6 +31,7 @@ struct PcaBoxResult {
 
 [[nodiscard]] PcaBoxResult lw_pca_box(const PointCloud& leaf, const PcaBoxOptions& options = {});
 
-void register_lw_pca_box(Registry& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method lw_pca_box_method();
 
 }  // namespace tb

@@ -10,7 +10,7 @@
 
 namespace tb {
 
-void register_lw_plane_methods(Registry& registry) {
+void register_lw_plane_methods(MethodCatalogue& registry) {
   register_lw_cross_section(registry);
   register_lw_cutting_plane(registry);
   register_lw_boundary_polygon(registry);

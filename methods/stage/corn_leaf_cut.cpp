@@ -321,7 +321,7 @@ const OptionBinder<CornLeafCutOptions>& binder() {
 
 }  // namespace
 
-void register_seg_corn_leaf_cut(StageRegistry& registry) {
+void register_seg_corn_leaf_cut(StageCatalogue& registry) {
   Stage s;
   s.id = kId;
   s.citation = {"corn-tof", "2.3-2.3.3, Alg. 2-3, 3.3"};

@@ -74,7 +74,7 @@
 
 namespace tb {
 
-class StageRegistry;
+class StageCatalogue;
 
 struct CornLeafCutOptions {
   double pixel = 0.0001;          // t_q, m, [1e-6, 0.1] (corn-tof 3.3)
@@ -111,6 +111,6 @@ struct CornLeafCut {
 std::size_t corn_leaf_second_pass(std::span<const Vec3> plant, std::vector<std::size_t>& a, std::vector<std::size_t>& b,
                                   const Vec3& across, const Vec3& stem_top, const CornLeafCutOptions& options = {});
 
-void register_seg_corn_leaf_cut(StageRegistry& registry);
+void register_seg_corn_leaf_cut(StageCatalogue& registry);
 
 }  // namespace tb

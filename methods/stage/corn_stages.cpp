@@ -8,7 +8,7 @@
 
 namespace tb {
 
-void register_corn_stages(StageRegistry& registry) {
+void register_corn_stages(StageCatalogue& registry) {
   register_seg_corn_leaf_cut(registry);
   register_seg_stem_ellipse(registry);
 }

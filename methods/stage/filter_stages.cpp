@@ -9,7 +9,7 @@
 
 namespace tb {
 
-void register_filter_stages(StageRegistry& registry) {
+void register_filter_stages(StageCatalogue& registry) {
   register_filter_box(registry);
   register_filter_colour(registry);
   register_filter_statistical_outlier(registry);

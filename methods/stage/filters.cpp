@@ -437,7 +437,7 @@ VoxelResult voxel_filter(const PointCloud& cloud, double spacing) {
 // ---------------------------------------------------------------------------
 // Registration.
 
-void register_filter_box(StageRegistry& registry) {
+void register_filter_box(StageCatalogue& registry) {
   Stage s;
   s.id = kBoxId;
   s.citation = {"mvs-ornamentals", "II-D (spatial region filter, 0.5 m cube); corn-kinect (direct filtering)"};
@@ -455,7 +455,7 @@ void register_filter_box(StageRegistry& registry) {
   registry.add(std::move(s));
 }
 
-void register_filter_colour(StageRegistry& registry) {
+void register_filter_colour(StageCatalogue& registry) {
   Stage s;
   s.id = kColourId;
   s.citation = {"mvs-ornamentals", "II-D (colour filter: near bright white or pure black removed)"};
@@ -476,7 +476,7 @@ void register_filter_colour(StageRegistry& registry) {
   registry.add(std::move(s));
 }
 
-void register_filter_statistical_outlier(StageRegistry& registry) {
+void register_filter_statistical_outlier(StageCatalogue& registry) {
   Stage s;
   s.id = kSorId;
   s.citation = {"corn-tof", "2.1.2, 2.1.5, 3.1 (Rusu et al. 2008); corn-kinect (statistical filtering)"};
@@ -512,7 +512,7 @@ void register_filter_statistical_outlier(StageRegistry& registry) {
   registry.add(std::move(s));
 }
 
-void register_filter_radius_outlier(StageRegistry& registry) {
+void register_filter_radius_outlier(StageCatalogue& registry) {
   Stage s;
   s.id = kRorId;
   s.citation = {"mvs-ornamentals", "II-D (radius-based outlier filter, ref. 45); eggplant-lw 2.1 (ref. 43)"};
@@ -529,7 +529,7 @@ void register_filter_radius_outlier(StageRegistry& registry) {
   registry.add(std::move(s));
 }
 
-void register_filter_voxel(StageRegistry& registry) {
+void register_filter_voxel(StageCatalogue& registry) {
   Stage s;
   s.id = kVoxelId;
   s.citation = {"corn-kinect", "2.(2) point cloud simplification (bounding box method, spacing 0.0078)"};

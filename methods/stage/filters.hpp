@@ -90,7 +90,7 @@
 
 namespace tb {
 
-class StageRegistry;
+class StageCatalogue;
 struct ScanView;
 
 inline constexpr const char* kPartOutsideBox = "outside_box";
@@ -161,11 +161,11 @@ struct VoxelResult {
 [[nodiscard]] VoxelResult voxel_filter(const PointCloud& cloud, double spacing);
 
 // The stages above; called by register_filter_stages.
-void register_filter_box(StageRegistry& registry);
-void register_filter_colour(StageRegistry& registry);
-void register_filter_statistical_outlier(StageRegistry& registry);
-void register_filter_radius_outlier(StageRegistry& registry);
-void register_filter_voxel(StageRegistry& registry);
+void register_filter_box(StageCatalogue& registry);
+void register_filter_colour(StageCatalogue& registry);
+void register_filter_statistical_outlier(StageCatalogue& registry);
+void register_filter_radius_outlier(StageCatalogue& registry);
+void register_filter_voxel(StageCatalogue& registry);
 
 // Shared with smooth.mls and filter.mie: checks that a cloud is usable
 // (attributes one per point, points finite, not empty when `need_points`),

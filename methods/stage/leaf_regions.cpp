@@ -333,7 +333,7 @@ std::vector<int> nearest_region(std::span<const Vec3> points, const LeafRegions&
   return out;
 }
 
-void register_seg_overlap_curvature(StageRegistry& registry) {
+void register_seg_overlap_curvature(StageCatalogue& registry) {
   Stage s;
   s.id = kOverlapId;
   s.citation = {"mvs-ornamentals", "II-F, III-C"};
@@ -354,7 +354,7 @@ void register_seg_overlap_curvature(StageRegistry& registry) {
   registry.add(std::move(s));
 }
 
-void register_seg_region_growing(StageRegistry& registry) {
+void register_seg_region_growing(StageCatalogue& registry) {
   Stage s;
   s.id = kGrowId;
   s.citation = {"mvs-ornamentals", "II-F, III-C; corn-kinect, region growing segmentation"};

@@ -78,7 +78,7 @@
 
 namespace tb {
 
-class StageRegistry;
+class StageCatalogue;
 
 inline constexpr const char* kPartOverlap = "overlap";          // seg.overlap_curvature's removed points
 inline constexpr const char* kPartUnsegmented = "unsegmented";  // canopy points seg.region_growing put in no leaf
@@ -134,7 +134,7 @@ struct LeafRegions {
 [[nodiscard]] std::vector<int> nearest_region(std::span<const Vec3> points, const LeafRegions& regions,
                                               std::span<const Vec3> queries, double radius);
 
-void register_seg_overlap_curvature(StageRegistry& registry);
-void register_seg_region_growing(StageRegistry& registry);
+void register_seg_overlap_curvature(StageCatalogue& registry);
+void register_seg_region_growing(StageCatalogue& registry);
 
 }  // namespace tb

@@ -170,7 +170,7 @@ HsiSplit hsi_plant_split(const PointCloud& cloud, const HsiPlantOptions& options
   return split;
 }
 
-void register_filter_hsi_plant(StageRegistry& registry) {
+void register_filter_hsi_plant(StageCatalogue& registry) {
   Stage s;
   s.id = kId;
   s.citation = {"lettuce-kinect", "2.3, eq. 1-2"};

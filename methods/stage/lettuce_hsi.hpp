@@ -68,7 +68,7 @@
 
 namespace tb {
 
-class StageRegistry;
+class StageCatalogue;
 
 // The part filter.hsi_plant leaves beside the plant (which becomes the
 // sample's cloud): the points of eq. 2. Points of neither model go to
@@ -128,6 +128,6 @@ struct HsiSplit {
 // The stage: the sample's cloud becomes the plant (eq. 1), parts
 // "non_plant" (eq. 2) and "hsi_ambiguous" (neither) are set; colours,
 // normals and labels travel with their points.
-void register_filter_hsi_plant(StageRegistry& registry);
+void register_filter_hsi_plant(StageCatalogue& registry);
 
 }  // namespace tb

@@ -8,7 +8,7 @@
 
 namespace tb {
 
-void register_lettuce_stages(StageRegistry& registry) {
+void register_lettuce_stages(StageCatalogue& registry) {
   register_filter_hsi_plant(registry);
   register_seg_pot_cone(registry);
 }

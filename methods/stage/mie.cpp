@@ -166,7 +166,7 @@ MieResult mie_collapse(std::span<const Vec3> points, const MieOptions& o) {
   return r;
 }
 
-void register_filter_mie(StageRegistry& registry) {
+void register_filter_mie(StageCatalogue& registry) {
   Stage s;
   s.id = kId;
   s.citation = {"lettuce-kinect", "2.4.1 (multi-view interference elimination, IterationTimes 6; algorithm ours)"};

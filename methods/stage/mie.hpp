@@ -53,7 +53,7 @@
 
 namespace tb {
 
-class StageRegistry;
+class StageCatalogue;
 
 struct MieOptions {
   int iterations = 6;               // IterationTimes, [1, 100] (lettuce-kinect 2.4.1)
@@ -78,6 +78,6 @@ struct MieResult {
 [[nodiscard]] MieResult mie_collapse(std::span<const Vec3> points, const MieOptions& options = {});
 
 // The stage: the cloud's points move (attributes stay with them); no part.
-void register_filter_mie(StageRegistry& registry);
+void register_filter_mie(StageCatalogue& registry);
 
 }  // namespace tb

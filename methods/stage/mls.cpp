@@ -156,7 +156,7 @@ MlsResult mls_smooth(const PointCloud& cloud, const MlsOptions& o) {
   return r;
 }
 
-void register_smooth_mls(StageRegistry& registry) {
+void register_smooth_mls(StageCatalogue& registry) {
   Stage s;
   s.id = kId;
   s.citation = {"lettuce-kinect", "2.4.1 (MlsRadius 0.01 m); corn-tof 2.3.4, 3.4 (r = 0.05 m); eggplant-lw 2.1"};

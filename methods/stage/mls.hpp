@@ -49,7 +49,7 @@
 
 namespace tb {
 
-class StageRegistry;
+class StageCatalogue;
 
 inline constexpr const char* kPartMlsDropped = "mls_dropped";
 
@@ -73,6 +73,6 @@ struct MlsResult {
 // cloud or non-finite points.
 [[nodiscard]] MlsResult mls_smooth(const PointCloud& cloud, const MlsOptions& options = {});
 
-void register_smooth_mls(StageRegistry& registry);
+void register_smooth_mls(StageCatalogue& registry);
 
 }  // namespace tb

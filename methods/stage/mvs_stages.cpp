@@ -9,7 +9,7 @@
 
 namespace tb {
 
-void register_mvs_stages(StageRegistry& registry) {
+void register_mvs_stages(StageCatalogue& registry) {
   register_seg_stem_don(registry);
   register_seg_overlap_curvature(registry);
   register_seg_region_growing(registry);

@@ -228,7 +228,7 @@ PotSegmentation segment_pot_cone(std::span<const Vec3> non_plant, std::span<cons
   return seg;
 }
 
-void register_seg_pot_cone(StageRegistry& registry) {
+void register_seg_pot_cone(StageCatalogue& registry) {
   Stage s;
   s.id = kId;
   s.citation = {"lettuce-kinect", "2.5, eq. 3-7"};

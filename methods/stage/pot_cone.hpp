@@ -56,7 +56,7 @@
 
 namespace tb {
 
-class StageRegistry;
+class StageCatalogue;
 
 // The parts seg.pot_cone sets (it reads "non_plant" and the sample's cloud
 // as the plant, and leaves the cloud as it is).
@@ -122,7 +122,7 @@ struct PotSegmentation {
 // sample in error messages.
 // The stage (see the parts above). Needs the part "non_plant" (run
 // filter.hsi_plant first) and z up (the turntable frame).
-void register_seg_pot_cone(StageRegistry& registry);
+void register_seg_pot_cone(StageCatalogue& registry);
 
 [[nodiscard]] HorizontalCircle fit_horizontal_circle(std::span<const Vec3> points,
                                                      const std::vector<std::size_t>& indices, double outlier_trim,

@@ -568,7 +568,7 @@ std::string residual_text(const RegistrationResidual& r) {
                      r.rotation_rms_deg, r.rotation_max_deg, r.translation_rms, r.translation_max, r.point_rms);
 }
 
-void register_reg_turntable(StageRegistry& registry) {
+void register_reg_turntable(StageCatalogue& registry) {
   Stage s;
   s.id = kTurntableId;
   s.citation = {"corn-tof", "2.1.3; lettuce-kinect 2.2; corn-kinect (Materials and Methods)"};
@@ -594,7 +594,7 @@ void register_reg_turntable(StageRegistry& registry) {
   registry.add(std::move(s));
 }
 
-void register_reg_icp(StageRegistry& registry) {
+void register_reg_icp(StageCatalogue& registry) {
   Stage s;
   s.id = kIcpId;
   s.citation = {"corn-tof", "2.1.4, 3.1"};
@@ -689,7 +689,7 @@ const OptionBinder<AxisStageOptions>& axis_binder() {
   return b;
 }
 
-void register_reg_turntable_axis(StageRegistry& registry) {
+void register_reg_turntable_axis(StageCatalogue& registry) {
   Stage s;
   s.id = "reg.turntable_axis";
   s.citation = {"corn-tof", "2.1.3 (the axis the paper calibrated, here estimated: ours)"};
@@ -757,7 +757,7 @@ void register_reg_turntable_axis(StageRegistry& registry) {
 
 }  // namespace
 
-void register_registration_stages_impl(StageRegistry& registry) {
+void register_registration_stages_impl(StageCatalogue& registry) {
   register_reg_turntable(registry);
   register_reg_icp(registry);
   register_reg_turntable_axis(registry);

@@ -98,7 +98,7 @@
 
 namespace tb {
 
-class StageRegistry;
+class StageCatalogue;
 
 // A vertical cylinder about the turntable frame's z axis; radius 0 = no
 // limit sideways.
@@ -265,6 +265,6 @@ struct TurntableAxis {
                                                     const TurntableAxisOptions& options = {});
 
 // The stages reg.turntable, reg.icp, reg.turntable_axis.
-void register_registration_stages_impl(StageRegistry& registry);
+void register_registration_stages_impl(StageCatalogue& registry);
 
 }  // namespace tb

@@ -6,6 +6,6 @@
 
 namespace tb {
 
-void register_registration_stages(StageRegistry& registry) { register_registration_stages_impl(registry); }
+void register_registration_stages(StageCatalogue& registry) { register_registration_stages_impl(registry); }
 
 }  // namespace tb

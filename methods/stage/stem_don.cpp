@@ -451,7 +451,7 @@ StemDonResult remove_stems_don_pcl(std::span<const Vec3> points, const StemDonOp
   return r;
 }
 
-void register_seg_stem_don(StageRegistry& registry) {
+void register_seg_stem_don(StageCatalogue& registry) {
   Stage s;
   s.id = kId;
   s.citation = {"mvs-ornamentals", "II-E, eq. 1, Fig. 4; III-B"};

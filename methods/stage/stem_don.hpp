@@ -74,7 +74,7 @@
 
 namespace tb {
 
-class StageRegistry;
+class StageCatalogue;
 
 struct StemDonOptions {
   double spacing = 0.0;     // m, average point distance; 0 = measured (sampling step, see above), [0, 1] (ours)
@@ -129,6 +129,6 @@ struct StemDonResult {
 // included). It does not separate leaves (the clusters it finds are not
 // leaves: touching leaves share one); seg.overlap_curvature and
 // seg.region_growing do.
-void register_seg_stem_don(StageRegistry& registry);
+void register_seg_stem_don(StageCatalogue& registry);
 
 }  // namespace tb

@@ -56,7 +56,7 @@ const OptionBinder<StemEllipseOptions>& binder() {
 
 }  // namespace
 
-void register_seg_stem_ellipse(StageRegistry& registry) {
+void register_seg_stem_ellipse(StageCatalogue& registry) {
   Stage s;
   s.id = kId;
   s.citation = {"corn-kinect", "(1) Ellipse fitting of corn stalk, Fig. 7(b)"};

@@ -35,7 +35,7 @@
 
 namespace tb {
 
-class StageRegistry;
+class StageCatalogue;
 
 struct StemEllipseOptions {
   // As stem.ransac_ellipse's (RansacEllipseOptions), all ours.
@@ -64,6 +64,6 @@ struct StemEllipseSegmentation {
 [[nodiscard]] StemEllipseSegmentation stem_ellipse_segmentation(std::span<const Vec3> plant,
                                                                 const StemEllipseOptions& options, std::uint64_t seed);
 
-void register_seg_stem_ellipse(StageRegistry& registry);
+void register_seg_stem_ellipse(StageCatalogue& registry);
 
 }  // namespace tb

@@ -7,9 +7,9 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/organ.hpp"
 #include "methods/common/pca.hpp"
 #include "methods/stage.hpp"
-#include "synthetic/scene.hpp"
 
 namespace tb {
 

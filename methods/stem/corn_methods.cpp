@@ -11,7 +11,7 @@
 
 namespace tb {
 
-void register_corn_methods(Registry& registry) {
+void register_corn_methods(MethodCatalogue& registry) {
   register_stem_slice_ellipse(registry);
   register_stem_ransac_ellipse(registry);
   register_angle_ransac_plane(registry);

@@ -213,7 +213,7 @@ const OptionBinder<RansacEllipseOptions>& binder() {
 
 }  // namespace
 
-void register_stem_ransac_ellipse(Registry& registry) {
+void register_stem_ransac_ellipse(MethodCatalogue& registry) {
   Method m;
   m.id = kId;
   m.level = Level::Plant;

@@ -53,7 +53,7 @@
 
 namespace tb {
 
-class Registry;
+class MethodCatalogue;
 
 struct RansacEllipseOptions {
   double section_height = 0.02;          // m above the lowest point, [0, 10] (ours: the truth's caliper height)
@@ -98,6 +98,6 @@ struct StalkSection {
 // false when the conic is not a real ellipse.
 [[nodiscard]] bool conic_ellipse(const double conic[5], Ellipse2& ellipse);
 
-void register_stem_ransac_ellipse(Registry& registry);
+void register_stem_ransac_ellipse(MethodCatalogue& registry);
 
 }  // namespace tb

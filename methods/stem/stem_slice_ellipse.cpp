@@ -189,7 +189,7 @@ const OptionBinder<SliceEllipseOptions>& binder() {
 
 }  // namespace
 
-void register_stem_slice_ellipse(Registry& registry) {
+void register_stem_slice_ellipse(MethodCatalogue& registry) {
   Method m;
   m.id = kId;
   m.level = Level::Plant;

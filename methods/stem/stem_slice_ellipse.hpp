@@ -58,7 +58,7 @@
 
 namespace tb {
 
-class Registry;
+class MethodCatalogue;
 
 struct SliceEllipseOptions {
   int slices = 50;                // N_s, [1, 10000] (corn-tof 3.2)
@@ -99,6 +99,6 @@ struct SliceEllipseStem {
 
 // Registers stem.slice_ellipse (plant level; traits stem_major_axis,
 // stem_minor_axis).
-void register_stem_slice_ellipse(Registry& registry);
+void register_stem_slice_ellipse(MethodCatalogue& registry);
 
 }  // namespace tb

@@ -85,7 +85,7 @@ std::vector<double> alpha_shape_volumes(std::span<const Vec3> points, const std:
   return out;
 }
 
-void register_volume_alpha_shape(Registry& registry) {
+void register_volume_alpha_shape(MethodCatalogue& registry) {
   static const OptionBinder<AlphaShapeOptions> binder = [] {
     OptionBinder<AlphaShapeOptions> b;
     b.option("alpha", &AlphaShapeOptions::alpha, 0, 100, "m",

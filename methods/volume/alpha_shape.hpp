@@ -66,6 +66,6 @@ struct AlphaShapeResult {
 // The volume at each of `alphas` (radii, m, > 0) from one triangulation: for sweeps.
 [[nodiscard]] std::vector<double> alpha_shape_volumes(std::span<const Vec3> points, const std::vector<double>& alphas);
 
-void register_volume_alpha_shape(Registry& registry);
+void register_volume_alpha_shape(MethodCatalogue& registry);
 
 }  // namespace tb

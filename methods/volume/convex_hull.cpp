@@ -1,6 +1,9 @@
 #include "methods/volume/convex_hull.hpp"
 
+#include <array>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/convex_hull_3.h>
 #include <fmt/format.h>
@@ -40,23 +43,37 @@ ConvexHullResult volume_convex_hull(std::span<const Vec3> points, const ConvexHu
   if (coplanar) fail(fmt::format("{}: the {} points are coplanar: the hull has no volume", kId, points.size()));
   Mesh hull;
   CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
-  // Divergence theorem over the outward triangles, about the first vertex.
-  const K::Point_3 o = *hull.points().begin();
-  double six_v = 0.0;
+  // Divergence theorem over the outward triangles, about a hull vertex, in
+  // exact rational arithmetic: the volume of the hull polytope rounded once,
+  // whatever the face order and the triangulation of coplanar facets (both
+  // of which convex_hull_3 may vary with the thread's random state, so that
+  // a floating-point sum differed in its last digit with --jobs).
+  using Q = CGAL::Exact_rational;
+  const auto exact = [](const K::Point_3& p) { return std::array<Q, 3>{Q(p.x()), Q(p.y()), Q(p.z())}; };
+  const auto o = exact(*hull.points().begin());
+  Q six_v = 0;
   for (const auto f : hull.faces()) {
-    std::vector<K::Point_3> v;
-    for (const auto vd : CGAL::vertices_around_face(hull.halfedge(f), hull)) v.push_back(hull.point(vd));
-    for (std::size_t k = 1; k + 1 < v.size(); ++k)
-      six_v += CGAL::to_double(CGAL::determinant(v[0] - o, v[k] - o, v[k + 1] - o));
+    std::vector<std::array<Q, 3>> v;
+    for (const auto vd : CGAL::vertices_around_face(hull.halfedge(f), hull)) {
+      auto p = exact(hull.point(vd));
+      for (int c = 0; c < 3; ++c) p[c] -= o[c];
+      v.push_back(std::move(p));
+    }
+    for (std::size_t k = 1; k + 1 < v.size(); ++k) {
+      const auto& a = v[0];
+      const auto& b = v[k];
+      const auto& c = v[k + 1];
+      six_v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
+    }
   }
   ConvexHullResult r;
-  r.volume = six_v / 6.0;
+  r.volume = CGAL::to_double(six_v / Q(6));
   r.hull_vertices = hull.number_of_vertices();
   r.hull_faces = hull.number_of_faces();
   return r;
 }
 
-void register_volume_convex_hull(Registry& registry) {
+void register_volume_convex_hull(MethodCatalogue& registry) {
   static const OptionBinder<ConvexHullOptions> binder = [] {
     OptionBinder<ConvexHullOptions> b;
     b.option("blades_only", &ConvexHullOptions::blades_only, 0, 1, "",

@@ -49,6 +49,6 @@ struct ConvexHullResult {
 // coplanar points.
 [[nodiscard]] ConvexHullResult volume_convex_hull(std::span<const Vec3> points, const ConvexHullOptions& options = {});
 
-void register_volume_convex_hull(Registry& registry);
+void register_volume_convex_hull(MethodCatalogue& registry);
 
 }  // namespace tb

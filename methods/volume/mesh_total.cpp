@@ -14,7 +14,7 @@ MeshTotalResult area_mesh_total(std::span<const Vec3> points, const MeshTotalOpt
   return r;
 }
 
-void register_area_mesh_total(Registry& registry) {
+void register_area_mesh_total(MethodCatalogue& registry) {
   static const OptionBinder<MeshTotalOptions> binder = [] {
     OptionBinder<MeshTotalOptions> b;
     bind_plant_mesh_options(b);

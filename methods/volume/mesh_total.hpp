@@ -60,6 +60,6 @@ struct MeshTotalResult {
 // Throws tb::Error naming area.mesh_total (plant_mesh's preconditions).
 [[nodiscard]] MeshTotalResult area_mesh_total(std::span<const Vec3> points, const MeshTotalOptions& options = {});
 
-void register_area_mesh_total(Registry& registry);
+void register_area_mesh_total(MethodCatalogue& registry);
 
 }  // namespace tb

@@ -10,7 +10,7 @@
 
 namespace tb {
 
-void register_area_plant_methods(Registry& registry) {
+void register_area_plant_methods(MethodCatalogue& registry) {
   register_area_mesh_total(registry);
   register_area_projected_grid(registry);
   register_volume_tetra_grid(registry);

@@ -112,7 +112,7 @@ ProjectedGridResult area_projected_grid(std::span<const Vec3> points, const Proj
   return r;
 }
 
-void register_area_projected_grid(Registry& registry) {
+void register_area_projected_grid(MethodCatalogue& registry) {
   static const OptionBinder<ProjectedGridOptions> binder = [] {
     OptionBinder<ProjectedGridOptions> b;
     bind_plant_mesh_options(b);

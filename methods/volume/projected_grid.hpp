@@ -86,6 +86,6 @@ std::string to_up_frame(std::vector<Vec3>& points, const Vec3& up);
 [[nodiscard]] ProjectedGridResult area_projected_grid(std::span<const Vec3> points,
                                                       const ProjectedGridOptions& options = {});
 
-void register_area_projected_grid(Registry& registry);
+void register_area_projected_grid(MethodCatalogue& registry);
 
 }  // namespace tb

@@ -256,7 +256,7 @@ TetraGridResult volume_tetra_grid(std::span<const Vec3> points, const TetraGridO
   return r;
 }
 
-void register_volume_tetra_grid(Registry& registry) {
+void register_volume_tetra_grid(MethodCatalogue& registry) {
   static const OptionBinder<TetraGridOptions> binder = [] {
     OptionBinder<TetraGridOptions> b;
     bind_plant_mesh_options(b);

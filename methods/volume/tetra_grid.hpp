@@ -115,6 +115,6 @@ struct TetraGridResult {
 
 [[nodiscard]] TetraGridResult volume_tetra_grid(std::span<const Vec3> points, const TetraGridOptions& options = {});
 
-void register_volume_tetra_grid(Registry& registry);
+void register_volume_tetra_grid(MethodCatalogue& registry);
 
 }  // namespace tb

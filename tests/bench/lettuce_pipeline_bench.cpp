@@ -83,7 +83,7 @@ void run_lettuce(benchmark::State& state, bool with_pcl_mls) {
       if (stage.id == "reg.turntable") merged = s.cloud.size();
     }
     for (const auto& m : p.measures) {
-      const tb::Method& method = tb::builtin_registry().get(m.method);
+      const tb::Method& method = tb::builtin_methods().get(m.method);
       tb::MethodCall call;
       call.settings = m.settings;
       call.seed = 1;

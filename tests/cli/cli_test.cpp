@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "support/paths.hpp"
 #include "support/shared_data.hpp"
 #include "support/temp_dir.hpp"
 
@@ -32,7 +33,7 @@ std::string slurp(const fs::path& p) { return tb::test::read_file(p); }
 
 Result run_cli(const std::string& args, const fs::path& cwd = scratch()) {
   const auto out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd = "cd '" + cwd.string() + "' && timeout 120 '" TRAITBENCH_BINARY "' " + args + " >'" +
+  const std::string cmd = "cd '" + cwd.string() + "' && timeout 120 '" + std::string(tb::test::traitbench_binary()) + "' " + args + " >'" +
                           out.string() + "' 2>'" + err.string() + "'";
   const int status = std::system(cmd.c_str());
   Result r;

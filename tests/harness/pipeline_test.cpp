@@ -157,7 +157,7 @@ TEST(OrganMatch, TrueLeavesFromTheDatasetAndUndefinedShares) {
 TEST(Pipelines, BuiltinPipelinesValidateAndAreCited) {
   ASSERT_FALSE(builtin_pipelines().empty());
   for (const auto& p : builtin_pipelines()) {
-    EXPECT_NO_THROW(validate_pipeline(p, builtin_stages(), builtin_registry())) << p.name;
+    EXPECT_NO_THROW(validate_pipeline(p, builtin_stages(), builtin_methods())) << p.name;
     EXPECT_FALSE(p.citation.paper.empty()) << p.name;
     EXPECT_FALSE(p.summary.empty()) << p.name;
   }
@@ -168,16 +168,16 @@ TEST(Pipelines, ValidationNamesTheStepAndTheProblem) {
   Pipeline p;
   p.name = "test";
   p.steps = {{"filter.hsi_plant", {}, false, false}, {"seg.nothing", {}, false, false}};
-  EXPECT_NE(message_of([&] { validate_pipeline(p, builtin_stages(), builtin_registry()); })
+  EXPECT_NE(message_of([&] { validate_pipeline(p, builtin_stages(), builtin_methods()); })
                 .find("step 2: unknown stage 'seg.nothing'"),
             std::string::npos);
   p.steps = {{"seg.pot_cone", {{"shrink", "2"}}, false, false}};
-  EXPECT_NE(message_of([&] { validate_pipeline(p, builtin_stages(), builtin_registry()); }).find("step 1"),
+  EXPECT_NE(message_of([&] { validate_pipeline(p, builtin_stages(), builtin_methods()); }).find("step 1"),
             std::string::npos);
   p.steps = {{"seg.pot_cone", {}, false, false}};
   p.level = Level::Leaf;
   p.measures = {{"height.relative", {}}};
-  EXPECT_NE(message_of([&] { validate_pipeline(p, builtin_stages(), builtin_registry()); }).find("leaf pipeline"),
+  EXPECT_NE(message_of([&] { validate_pipeline(p, builtin_stages(), builtin_methods()); }).find("leaf pipeline"),
             std::string::npos);
 }
 

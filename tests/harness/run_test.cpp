@@ -65,7 +65,7 @@ fs::path make_dataset() {
   return dir;
 }
 
-std::vector<const Method*> both() { return builtin_registry().match("lw.pca_box,angle.pca_normal"); }
+std::vector<const Method*> both() { return builtin_methods().match("lw.pca_box,angle.pca_normal"); }
 
 }  // namespace
 

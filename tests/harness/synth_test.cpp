@@ -119,7 +119,7 @@ TEST(Synth, EveryPresetMakesLoadableSamples) {
     EXPECT_EQ(s.plant_rows, preset.plants ? 1u : 0u) << preset.name;
     EXPECT_GE(s.leaf_rows, 1u) << preset.name;
     const auto ds = read_dataset(o.out);
-    const auto res = run_methods(ds, builtin_registry().match("lw.pca_box,angle.pca_normal"), {});
+    const auto res = run_methods(ds, builtin_methods().match("lw.pca_box,angle.pca_normal"), {});
     std::size_t ok = 0;
     for (const auto& r : res.rows) ok += r.ok;
     EXPECT_EQ(ok, res.rows.size()) << preset.name;

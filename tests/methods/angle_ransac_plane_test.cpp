@@ -54,7 +54,7 @@ TEST(AngleRansacPlane, PlaneMeetingACylinderAtAKnownAngle) {
   const auto stem = tb::test::elliptic_cylinder(0.005, 0.004, 0.3, {0, 0}, 0.0, 0.2, 0.002, 36);
   for (double deg : {10.0, 30.0, 45.0, 60.0, 85.0}) {
     const Sample s = leaf_sample(leaf_strip(deg, 0.1, 0.006, 0.2, 0.02, 0.002), stem);
-    const auto m = builtin_registry().get("angle.ransac_plane").measure(s, {});
+    const auto m = builtin_methods().get("angle.ransac_plane").measure(s, {});
     EXPECT_NEAR(m.values.at(Trait::LeafAngle), deg, 1e-7) << deg;
     const Line3 axis{Vec3::Zero(), Vec3::UnitZ()};
     const RansacPlaneResult r = angle_ransac_plane(s.cloud.points, axis, {}, 1);
@@ -81,7 +81,7 @@ TEST(AngleRansacPlane, StemAxisIsTheCentreLineWhenGiven) {
   const double tilt = 10.0 * std::numbers::pi / 180.0;
   for (int k = 0; k < 5; ++k)
     s.parts[kPartStemAxis].points.push_back(0.04 * k * Vec3(std::sin(tilt), 0.0, std::cos(tilt)));
-  const auto& method = builtin_registry().get("angle.ransac_plane");
+  const auto& method = builtin_methods().get("angle.ransac_plane");
   const auto m = method.measure(s, {});
   EXPECT_NEAR(m.values.at(Trait::LeafAngle), 20.0, 1e-7);
   ASSERT_FALSE(m.notes.empty());
@@ -96,7 +96,7 @@ TEST(AngleRansacPlane, StemAxisIsTheCentreLineWhenGiven) {
   EXPECT_NEAR(method.measure(s, {}).values.at(Trait::LeafAngle), 30.0, 1e-7);
   // The skeleton baseline takes the same axis.
   s.parts[kPartStemAxis].points = {Vec3::Zero(), 0.1 * Vec3(std::sin(tilt), 0.0, std::cos(tilt))};
-  const auto& skeleton = builtin_registry().get("angle.skeleton");
+  const auto& skeleton = builtin_methods().get("angle.skeleton");
   EXPECT_NE(skeleton.measure(s, {}).notes.back().find("stem centre line L"), std::string::npos);
   EXPECT_NE(skeleton.measure(s, off).notes.back().find("PCA line of"), std::string::npos);
 }
@@ -134,7 +134,7 @@ TEST(AngleRansacPlane, Errors) {
   const auto leaf = leaf_strip(30.0, 0.1, 0.006, 0.1, 0.01, 0.002);
   Sample s;
   s.cloud.points = leaf;
-  EXPECT_EQ(message_of([&] { (void)builtin_registry().get("angle.ransac_plane").measure(s, {}); }),
+  EXPECT_EQ(message_of([&] { (void)builtin_methods().get("angle.ransac_plane").measure(s, {}); }),
             "angle.ransac_plane: the leaf sample has no 'stem_axis' or 'stem' part (its plant's stem centre line or stem "
             "points, which the pipeline supplies): no stem axis");
   const Line3 far{Vec3(1, 1, 0), Vec3::UnitZ()};
@@ -168,7 +168,7 @@ TEST(AngleRansacPlane, SyntheticCornTofLeaves) {
       s.parts[kPartStem] = p.plant.subset(stem);
       MethodCall call;
       call.seed = 100 + k;
-      const double est = builtin_registry().get("angle.ransac_plane").measure(s, call).values.at(Trait::LeafAngle);
+      const double est = builtin_methods().get("angle.ransac_plane").measure(s, call).values.at(Trait::LeafAngle);
       const double err = est - truth->second;
       std::printf("[ransac_plane] %s leaf %zu: %.2f deg (true %.2f, %+.2f)\n", p.sample.id.c_str(), k + 1, est,
                   truth->second, err);

@@ -35,7 +35,7 @@ TEST(AngleSkeleton, StraightStripFromACylinder) {
     Sample s;
     s.cloud.points = tb::test::leaf_strip(deg, 0.1, 0.006, 0.2, 0.01, 0.001);
     s.parts[kPartStem].points = stem;
-    const auto m = builtin_registry().get("angle.skeleton").measure(s, {});
+    const auto m = builtin_methods().get("angle.skeleton").measure(s, {});
     EXPECT_NEAR(m.values.at(Trait::LeafAngle), deg, 1e-6) << deg;
     const SkeletonAngleResult r = angle_skeleton(s.cloud.points, Line3{Vec3::Zero(), Vec3::UnitZ()});
     EXPECT_GT(r.nodes.size(), 30u);
@@ -68,7 +68,7 @@ TEST(AngleSkeleton, BentStripGivesItsInitialChord) {
 TEST(AngleSkeleton, Errors) {
   Sample s;
   s.cloud.points = tb::test::leaf_strip(30.0, 0.1, 0.006, 0.1, 0.01, 0.002);
-  EXPECT_EQ(message_of([&] { (void)builtin_registry().get("angle.skeleton").measure(s, {}); }),
+  EXPECT_EQ(message_of([&] { (void)builtin_methods().get("angle.skeleton").measure(s, {}); }),
             "angle.skeleton: the leaf sample has no 'stem_axis' or 'stem' part (its plant's stem centre line or stem "
             "points, which the pipeline supplies): no stem axis");
   SkeletonAngleOptions o;
@@ -98,7 +98,7 @@ TEST(AngleSkeleton, SyntheticCornTofLeaves) {
       Sample s;
       s.cloud = p.plant.subset(idx);
       s.parts[kPartStem] = p.plant.subset(stem);
-      const double est = builtin_registry().get("angle.skeleton").measure(s, {}).values.at(Trait::LeafAngle);
+      const double est = builtin_methods().get("angle.skeleton").measure(s, {}).values.at(Trait::LeafAngle);
       const double err = est - truth->second;
       sum += std::abs(err);
       worst = std::max(worst, std::abs(err));

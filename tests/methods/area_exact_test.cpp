@@ -487,7 +487,7 @@ TEST(AreaExact, BadOptionsThrowNamingTheMethodAndValue) {
 // The five leaf-level ids of methods.md are registered with their traits,
 // and the registry's adapter gives the free function's value.
 TEST(AreaExact, RegistryAdaptersMatchTheFreeFunctions) {
-  const auto& reg = builtin_registry();
+  const auto& reg = builtin_methods();
   const Sample s = make_ellipse_leaf(ellipse_spec(0.06, 0.03, 0.15, 6000), "leaf");
   struct Expect {
     const char* id;

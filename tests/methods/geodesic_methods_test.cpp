@@ -249,7 +249,7 @@ TEST(GeodesicDijkstra, SmallFragmentsOffTheLeafAreIgnored) {
   Rng rng(3);
   for (int i = 0; i < 57; ++i)
     leaf.cloud.points.push_back(Vec3(0.066 + rng.uniform(0, 0.002), rng.uniform(-0.002, 0.002), 0));
-  const auto& method = builtin_registry().get("lw.geodesic_dijkstra");
+  const auto& method = builtin_methods().get("lw.geodesic_dijkstra");
   MethodCall automatic;
   automatic.settings["use_sample_key_points"] = "false";
   const auto out = method.measure(leaf, automatic);
@@ -289,11 +289,12 @@ TEST(GeodesicDijkstra, OptionsOutOfRangeAreRefused) {
   EXPECT_EQ(message_of([&] { (void)lw_geodesic_dijkstra_smoothed(leaf, so); }),
             "lw.geodesic_dijkstra_smoothed: smoothing_neighbours must be in [3, 100], got 2");
 
-  const auto& reg = builtin_registry();
+  const auto& reg = builtin_methods();
   const auto refused = [&](const char* id, const char* key, const char* value) {
     MethodCall call;
     call.settings[key] = value;
-    return message_of([&] { (void)reg.get(id).measure(leaf, call); });
+    // The harness names the method (with_owner), as a run shows it.
+    return with_owner(id, message_of([&] { (void)reg.get(id).measure(leaf, call); }));
   };
   EXPECT_EQ(refused("lw.geodesic_dijkstra", "neighbours", "1"),
             "lw.geodesic_dijkstra: option neighbours = 1 is outside its valid range [2, 64]");
@@ -306,7 +307,7 @@ TEST(GeodesicDijkstra, OptionsOutOfRangeAreRefused) {
 }
 
 TEST(GeodesicDijkstra, RegisteredMethodsMeasureSamplesAndSayHow) {
-  const auto& reg = builtin_registry();
+  const auto& reg = builtin_methods();
   const Sample leaf = make_ellipse_leaf({}, "leaf");  // 12 x 6 cm, 4000 points
   for (const char* id : {"lw.geodesic_dijkstra", "lw.geodesic_astar", "lw.geodesic_dijkstra_smoothed"}) {
     const Method& m = reg.get(id);

@@ -49,7 +49,7 @@ Sample constructed_plant() {
 double measure(const char* id, const Sample& s, Settings settings = {}) {
   MethodCall call;
   call.settings = std::move(settings);
-  const auto& m = builtin_registry().get(id);
+  const auto& m = builtin_methods().get(id);
   return m.measure(s, call).values.at(m.traits.front());
 }
 

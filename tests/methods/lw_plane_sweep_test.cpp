@@ -26,7 +26,7 @@ using namespace tb;
 
 namespace {
 
-struct Range {
+struct ErrorSpread {
   double lo = INFINITY, hi = -INFINITY, sum = 0;
   int n = 0;
   void add(double x) {
@@ -34,7 +34,7 @@ struct Range {
   }
 };
 
-void print(const std::string& title, const std::map<std::string, Range>& table) {
+void print(const std::string& title, const std::map<std::string, ErrorSpread>& table) {
   std::printf("[%s] relative error %%: min / mean / max\n", title.c_str());
   for (const auto& [k, r] : table)
     std::printf("  %-28s %+8.2f %+8.2f %+8.2f\n", k.c_str(), 100 * r.lo, 100 * r.sum / r.n, 100 * r.hi);
@@ -67,7 +67,7 @@ void print(const std::string& title, const std::map<std::string, Range>& table) 
 // within 3 %. The chord is unchanged (it reads only the key points).
 TEST(LwPlaneSweep, AnalyticEllipses) {
   Rng rng(2027);
-  std::map<std::string, Range> clean, noisy;
+  std::map<std::string, ErrorSpread> clean, noisy;
   for (int i = 0; i < 40; ++i) {
     EllipseLeafSpec e;
     e.semi_length = rng.uniform(0.04, 0.10);
@@ -165,7 +165,7 @@ TEST(LwPlaneSweep, AnalyticEllipses) {
 TEST(LwPlaneSweep, CropLeaves) {
   for (Crop crop : {Crop::Eggplant, Crop::Maranta, Crop::Dieffenbachia}) {
     Rng rng(derive_seed(2027, crop_name(crop)));
-    std::map<std::string, Range> clean, noisy;
+    std::map<std::string, ErrorSpread> clean, noisy;
     for (int i = 0; i < 15; ++i) {
       LeafSpec spec = random_leaf_spec(crop, rng);
       spec.petiole.reset();

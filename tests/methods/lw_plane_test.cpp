@@ -99,7 +99,7 @@ TEST(LwCuttingPlane, FlatEllipseFallsBackToTheCrossSectionPlane) {
   // The leaf point nearest each chord's midpoint lies in the leaf plane, so
   // the three points fix the leaf's own plane, not a cut: both cuts use the
   // cross-section plane, and give 2a and 2b as lw.cross_section does.
-  const auto& m = builtin_registry().get("lw.cutting_plane");
+  const auto& m = builtin_methods().get("lw.cutting_plane");
   for (double inc : {0.0, 45.0, 80.0}) {
     const Sample s = ellipse(0.06, 0.03, INFINITY, inc, 120);
     const auto r = lw_cutting_plane(s);
@@ -303,7 +303,7 @@ TEST(LwPlane, DegenerateLeavesGiveClearErrors) {
     EXPECT_EQ(message_of([&] { f(same); }), id + ": all 50 points coincide");
     EXPECT_EQ(message_of([&] { f(collinear); }).rfind(id + ": the 20 points are collinear", 0), 0u) << id;
     // Through the registry the same errors reach the harness.
-    EXPECT_EQ(message_of([&] { (void)builtin_registry().get(id).measure(two, {}); }),
+    EXPECT_EQ(message_of([&] { (void)builtin_methods().get(id).measure(two, {}); }),
               id + ": need at least 3 points, got 2");
   }
   // Sample key points that coincide, or lie off the leaf.
@@ -325,12 +325,13 @@ TEST(LwPlane, DegenerateLeavesGiveClearErrors) {
 }
 
 TEST(LwPlane, OptionsOutOfRangeAreRefused) {
-  const auto& reg = builtin_registry();
+  const auto& reg = builtin_methods();
   const Sample s = ellipse(0.06, 0.03, INFINITY, 0, 0);
   const auto err = [&](const std::string& id, const std::string& key, const std::string& value) {
     MethodCall c;
     c.settings[key] = value;
-    return message_of([&] { (void)reg.get(id).measure(s, c); });
+    // The harness names the method (with_owner), as a run shows it.
+    return with_owner(id, message_of([&] { (void)reg.get(id).measure(s, c); }));
   };
   EXPECT_EQ(err("lw.cross_section", "slab_spacings", "0"),
             "lw.cross_section: option slab_spacings = 0 is outside its valid range [0.1, 20]");
@@ -355,7 +356,7 @@ TEST(LwPlane, OptionsOutOfRangeAreRefused) {
 }
 
 TEST(LwPlane, FourMethodsRegisteredWithCitationsTraitsAndNotes) {
-  const auto& reg = builtin_registry();
+  const auto& reg = builtin_methods();
   const Sample s = ellipse(0.06, 0.03, 0.15, 20, 30);
   struct Expect {
     const char* id;

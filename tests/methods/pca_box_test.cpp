@@ -104,7 +104,7 @@ TEST(PcaBox, DegenerateLeavesGiveClearErrors) {
 }
 
 TEST(PcaBox, RegisteredMethodsReadSamplesAndRefuseOptions) {
-  const auto& reg = builtin_registry();
+  const auto& reg = builtin_methods();
   Sample s = make_ellipse_leaf({}, "leaf");
   const auto m = reg.get("lw.pca_box").measure(s, {});
   EXPECT_EQ(m.values.size(), 2u);

@@ -285,7 +285,7 @@ TEST(PlantAreaMeshTotal, DegenerateInputNamesTheMethod) {
 // (leaves, stem, petioles; pot, soil and turntable dropped), blades_only
 // the leaves alone; an unlabelled cloud is measured whole.
 TEST(PlantAreaMeshTotal, RegisteredMethodSelectsThePlantPoints) {
-  const Method& m = builtin_registry().get("area.mesh_total");
+  const Method& m = builtin_methods().get("area.mesh_total");
   EXPECT_EQ(m.level, Level::Plant);
   ASSERT_EQ(m.traits, std::vector<Trait>{Trait::TotalLeafArea});
   Rng rng(11);

@@ -197,7 +197,7 @@ TEST(PlantAreaProjectedGrid, LettuceLosesOnlyAlongItsOutline) {
 // an upright disk shows almost nothing along the default up = +z, and its
 // whole area along its own normal.
 TEST(PlantAreaProjectedGrid, RegisteredMethodProjectsAlongTheSamplesUp) {
-  const Method& m = builtin_registry().get("area.projected_grid");
+  const Method& m = builtin_methods().get("area.projected_grid");
   ASSERT_EQ(m.traits, std::vector<Trait>{Trait::ProjectedLeafArea});
   EXPECT_EQ(m.level, Level::Plant);
   EllipseLeafSpec e;

@@ -109,8 +109,7 @@ TEST(StageFilters, EveryStageIsRegisteredWithCitationAndOptions) {
     EXPECT_FALSE(s->citation.section.empty()) << id;
     EXPECT_FALSE(s->options.empty()) << id;
     for (const auto& o : s->options) {
-      EXPECT_GE(o.default_value, o.min) << id << "." << o.key;
-      EXPECT_LE(o.default_value, o.max) << id << "." << o.key;
+      EXPECT_TRUE(o.range.contains(o.default_value)) << id << "." << o.key;
       EXPECT_FALSE(o.source.empty()) << id << "." << o.key;
     }
   }

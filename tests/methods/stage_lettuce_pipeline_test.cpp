@@ -77,7 +77,7 @@ TEST(StagesLettuce, RegisteredAndCited) {
     for (const auto& o : s->options) EXPECT_FALSE(o.source.empty()) << id << "." << o.key;
   }
   EXPECT_EQ(builtin_stages().get("seg.pot_cone").options.size(), 10u);
-  const auto& reg = builtin_registry();
+  const auto& reg = builtin_methods();
   for (auto [id, trait] : {std::pair{"height.relative", Trait::HeightRelative},
                            std::pair{"height.absolute_soil", Trait::HeightAbsolute},
                            std::pair{"height.absolute_plant_bottom", Trait::HeightAbsolute}}) {
@@ -116,7 +116,7 @@ TEST(StagesLettuce, StagesSetCloudAndPartsOnAConstructedScene) {
   ASSERT_FALSE(cone.notes.empty());
   EXPECT_NE(cone.notes[0].find("apex z = -0.4080 m"), std::string::npos) << cone.notes[0];
 
-  const auto& reg = builtin_registry();
+  const auto& reg = builtin_methods();
   EXPECT_NEAR(reg.get("height.relative").measure(s, {}).values.at(Trait::HeightRelative), 0.25, 1e-12);
   EXPECT_NEAR(reg.get("height.absolute_soil").measure(s, {}).values.at(Trait::HeightAbsolute), 0.25 - 0.14, 1e-12);
   EXPECT_NEAR(reg.get("height.absolute_plant_bottom").measure(s, {}).values.at(Trait::HeightAbsolute), 0.25 - 0.146,
@@ -144,7 +144,7 @@ TEST(StagesLettuce, RefusalsNameTheStageOrMethodAndTheValue) {
                 .find("seg.pot_cone: needs the turntable frame"),
             std::string::npos);
 
-  const auto& reg = builtin_registry();
+  const auto& reg = builtin_methods();
   // Too few soil points: no value (MinSoilPoints).
   Sample few = s;
   (void)apply_stage(builtin_stages().get("filter.hsi_plant"), few, {});
@@ -194,7 +194,7 @@ TEST(StagesLettuce, PipelineOnASyntheticLettuceScan) {
   const PotSegmentation seg = segment_pot_cone(non_plant.points, plant.points);
   const PointCloud soil = non_plant.subset(seg.soil), in_pot = plant.subset(seg.in_pot_plant);
 
-  const auto& reg = builtin_registry();
+  const auto& reg = builtin_methods();
   const Sample plain = scan_sample(syn);
   for (const char* id : {"height.relative", "height.absolute_soil", "height.absolute_plant_bottom"}) {
     const Method& m = reg.get(id);

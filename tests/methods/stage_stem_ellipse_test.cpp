@@ -63,11 +63,11 @@ TEST(StageStemEllipse, ExactStalkIsTheStemPart) {
   // The stem part is what stem.ransac_ellipse then measures.
   MethodCall mc;
   mc.seed = 3;
-  const auto axes = builtin_registry().get("stem.ransac_ellipse").measure(s, mc);
+  const auto axes = builtin_methods().get("stem.ransac_ellipse").measure(s, mc);
   EXPECT_NEAR(axes.values.at(Trait::StemMajorAxis), 0.024, 1e-9);
   // height.extent: the plant is the leaves left in the cloud and the stem
   // part (the stalk's foot at z = 0, the leaf's top at 0.15 + 0.3 x 0.28).
-  const auto& extent = builtin_registry().get("height.extent");
+  const auto& extent = builtin_methods().get("height.extent");
   EXPECT_NEAR(extent.measure(s, {}).values.at(Trait::HeightExtent), 0.3, 1e-9);
   MethodCall without;
   without.settings = {{"with_stem", "false"}};

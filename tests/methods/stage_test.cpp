@@ -42,7 +42,7 @@ Stage keep_above(const std::string& id) {
 }  // namespace
 
 TEST(Stages, RegistryRefusesDuplicatesAndIncompleteStages) {
-  StageRegistry r;
+  StageCatalogue r;
   r.add(keep_above("filter.keep_above"));
   EXPECT_NE(message_of([&] { r.add(keep_above("filter.keep_above")); }).find("duplicate stage id filter.keep_above"),
             std::string::npos);

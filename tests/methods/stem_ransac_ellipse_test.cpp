@@ -128,7 +128,7 @@ TEST(StemRansacEllipse, SyntheticCornKinectStalks) {
     s.parts[kPartStem] = p.plant.subset(stem);
     MethodCall call;
     call.seed = 4;
-    const auto m = builtin_registry().get("stem.ransac_ellipse").measure(s, call);
+    const auto m = builtin_methods().get("stem.ransac_ellipse").measure(s, call);
     const double tm = p.sample.model.truth.at(Trait::StemMajorAxis), tn = p.sample.model.truth.at(Trait::StemMinorAxis);
     const double em = m.values.at(Trait::StemMajorAxis), en = m.values.at(Trait::StemMinorAxis);
     std::printf("[ransac_ellipse] %s: major %.2f mm (true %.2f, %+.2f %%), minor %.2f mm (true %.2f, %+.2f %%); %s\n",

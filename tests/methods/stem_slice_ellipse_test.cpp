@@ -84,7 +84,7 @@ TEST(StemSliceEllipse, EllipticCylinderGivesItsAxes) {
   Sample s;
   s.level = Level::Plant;
   s.cloud.points = pts;
-  const auto m = builtin_registry().get("stem.slice_ellipse").measure(s, {});
+  const auto m = builtin_methods().get("stem.slice_ellipse").measure(s, {});
   EXPECT_DOUBLE_EQ(m.values.at(Trait::StemMajorAxis), r.e3.major);
   EXPECT_DOUBLE_EQ(m.values.at(Trait::StemMinorAxis), r.e3.minor);
 }
@@ -138,7 +138,7 @@ TEST(StemSliceEllipse, Errors) {
   Sample s;
   s.cloud.points = sparse;
   s.frame.up = Vec3::UnitY();
-  EXPECT_NE(message_of([&] { (void)builtin_registry().get("stem.slice_ellipse").measure(s, {}); }).find("needs z up"),
+  EXPECT_NE(message_of([&] { (void)builtin_methods().get("stem.slice_ellipse").measure(s, {}); }).find("needs z up"),
             std::string::npos);
 }
 

@@ -176,7 +176,7 @@ TEST(VolumeAlphaShape, DegenerateInputAndOptionsNameTheMethod) {
   bad[7].x() = std::nan("");
   EXPECT_EQ(message_of([&] { (void)volume_alpha_shape(bad); }).substr(0, 43),
             "volume.alpha_shape: a point is not finite (");
-  const Method& m = builtin_registry().get("volume.alpha_shape");
+  const Method& m = builtin_methods().get("volume.alpha_shape");
   ASSERT_EQ(m.traits, std::vector<Trait>{Trait::VolumeEnvelope});
   Sample s;
   s.cloud.points = ball;

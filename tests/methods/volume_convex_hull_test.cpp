@@ -195,7 +195,7 @@ TEST(VolumeConvexHull, DegenerateInputNamesTheMethod) {
 }
 
 TEST(VolumeConvexHull, RegisteredMethodEstimatesTheEnvelope) {
-  const Method& m = builtin_registry().get("volume.convex_hull");
+  const Method& m = builtin_methods().get("volume.convex_hull");
   ASSERT_EQ(m.traits, std::vector<Trait>{Trait::VolumeEnvelope});
   EXPECT_EQ(m.level, Level::Plant);
   Sample s;

@@ -17,7 +17,7 @@ TEST(VolumeRegistry, PlantAreaAndVolumeMethodsAreRegisteredWithTheirTraits) {
                                               {"volume.tetra_grid", Trait::VolumeTissue},
                                               {"volume.convex_hull", Trait::VolumeEnvelope},
                                               {"volume.alpha_shape", Trait::VolumeEnvelope}};
-  const auto& reg = builtin_registry();
+  const auto& reg = builtin_methods();
   for (const auto& [id, trait] : expected) {
     const Method* m = reg.find(id);
     ASSERT_NE(m, nullptr) << id;

@@ -269,7 +269,7 @@ TEST(VolumeTetraGrid, DegenerateInputAndOptionsNameTheMethod) {
             "volume.tetra_grid: option max_tetrahedra must be in [1, 1e10], got 0");
   EXPECT_EQ(err([](auto& o) { o.point_spacing = 1; }),
             "volume.tetra_grid: option point_spacing must be in [1e-05, 0.05] m, got 1");
-  const Method& m = builtin_registry().get("volume.tetra_grid");
+  const Method& m = builtin_methods().get("volume.tetra_grid");
   ASSERT_EQ(m.traits, std::vector<Trait>{Trait::VolumeTissue});
   EXPECT_EQ(m.level, Level::Plant);
 }

@@ -8,18 +8,12 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "support/paths.hpp"
+
 namespace tb::test {
 
-inline std::filesystem::path repository_root() {
-#ifdef TRAITBENCH_SOURCE_DIR
-  // Absolute, from CMake: the tests find ../shared from any working folder.
-  return TRAITBENCH_SOURCE_DIR;
-#else
-  // This file is tests/support/shared_data.hpp (__FILE__ may be relative to
-  // the build folder).
-  return std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
-#endif
-}
+// Absolute, from CMake: the tests find ../shared from any working folder.
+inline std::filesystem::path repository_root() { return source_dir(); }
 
 inline std::filesystem::path data_root() {
   if (const char* env = std::getenv("TRAITBENCH_DATA"); env && *env) return env;

@@ -1,0 +1,38 @@
+// Every built-in method, one line each. A method `fam.name` lives in
+// methods/fam/name.{hpp,cpp} and is tested in
+// tests/methods/fam/name_test.cpp (tests/methods/catalogue_test.cpp checks
+// both). Listed explicitly: no self-registration through global
+// constructors, which linkers drop from static libraries.
+#include <fmt/format.h>
+
+#include "methods/angle/pca_normal.hpp"
+#include "methods/lw/pca_box.hpp"
+#include "methods/method.hpp"
+
+namespace tb {
+
+// Transitional (issue 12): families not yet converted register from their own files.
+void register_lw_plane_methods(MethodCatalogue& catalogue);
+void register_lw_geodesic_methods(MethodCatalogue& catalogue);
+void register_area_leaf_methods(MethodCatalogue& catalogue);
+void register_area_plant_methods(MethodCatalogue& catalogue);
+void register_height_methods(MethodCatalogue& catalogue);
+void register_corn_methods(MethodCatalogue& catalogue);
+
+const MethodCatalogue& builtin_methods() {
+  static const MethodCatalogue catalogue = [] {
+    MethodCatalogue c;
+    c.add(lw_pca_box_method());
+    c.add(angle_pca_normal_method());
+    register_lw_plane_methods(c);
+    register_lw_geodesic_methods(c);
+    register_area_leaf_methods(c);
+    register_area_plant_methods(c);
+    register_height_methods(c);
+    register_corn_methods(c);
+    return c;
+  }();
+  return catalogue;
+}
+
+}  // namespace tb
