@@ -42,6 +42,11 @@ struct TraitInfo {
   Level level;
   std::string_view definition;  // the definition the truth uses
   std::string_view source;      // paper key(s) the definition follows
+  // The smallest difference that matters in practice, SI: what `compare`
+  // takes as its tolerance and `select` as its region of practical
+  // equivalence unless told otherwise; `negligible_basis` says why.
+  double negligible;
+  std::string_view negligible_basis;
 };
 
 // Every trait, in the order of the enum.
