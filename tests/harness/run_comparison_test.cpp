@@ -192,6 +192,8 @@ TEST(RunComparison, ADegradedMethodOnTheBuiltinLeavesIsCaught) {
   const auto worse = compare_runs(dir.path() / "base", dir.path() / "worse", {});
   EXPECT_TRUE(worse.any_worse());
   for (const auto& r : worse.rows) {
-    if (r.metric == "abs_error") EXPECT_EQ(r.verdict, "worse") << r.trait;
+    if (r.metric == "abs_error") {
+      EXPECT_EQ(r.verdict, "worse") << r.trait;
+    }
   }
 }
