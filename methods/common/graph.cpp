@@ -3,27 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
-#include <nanoflann.hpp>
 #include <utility>
 
 #include "core/error.hpp"
+#include "methods/common/point_index.hpp"
 
 namespace tb {
 namespace {  // file-local helpers (internal linkage: no clash with other files' helpers)
-
-// nanoflann's dataset contract over a span of points.
-struct PointsAdaptor {
-  std::span<const Vec3> points;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return points.size(); }
-  [[nodiscard]] double kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[i][static_cast<int>(dim)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;  // let nanoflann compute it
-  }
-};
-
-using L2 = nanoflann::L2_Simple_Adaptor<double, PointsAdaptor, double, std::uint32_t>;
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<L2, PointsAdaptor, 3, std::uint32_t>;
 
 // Spreads the low 21 bits of x to every third bit (Morton interleaving).
 std::uint64_t spread_bits_21(std::uint64_t x) {
@@ -164,15 +150,14 @@ KnnTable nearest_neighbours(std::span<const Vec3> points, int k, const std::stri
   table.points = points.size();
   table.k = std::min<std::size_t>(static_cast<std::size_t>(k), points.empty() ? 0 : points.size() - 1);
   if (table.k == 0) return table;
-  const PointsAdaptor adaptor{points};
-  const KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+  const PointIndex index(points, 10);
   table.indices.resize(points.size() * table.k);
   // k + 1: the query point finds itself (or a point coincident with it).
   const std::size_t want = table.k + 1;
   std::vector<std::uint32_t> found(want);
   std::vector<double> d2(want);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const std::size_t got = tree.knnSearch(points[i].data(), want, found.data(), d2.data());
+    const std::size_t got = index.knn(points[i], want, found.data(), d2.data());
     std::uint32_t* row = table.indices.data() + i * table.k;
     std::size_t c = 0;
     for (std::size_t r = 0; r < got && c < table.k; ++r)
@@ -240,13 +225,10 @@ NeighbourhoodGraph radius_graph(std::span<const Vec3> points, double radius, con
   std::vector<std::size_t> degree(n, 0);
   std::vector<std::uint32_t> sources, heads;
   if (n > 1) {
-    const PointsAdaptor adaptor{points};
-    const KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-    std::vector<std::pair<std::uint32_t, double>> found;
-    nanoflann::SearchParams params;
-    params.sorted = false;
+    const PointIndex index(points, 10);
+    std::vector<Neighbour> found;
     for (std::size_t i = 0; i < n; ++i) {
-      tree.radiusSearch(points[i].data(), radius * radius, found, params);
+      index.within(points[i], radius * radius, found, /*sorted=*/false);
       // Each pair once (j > i), both arcs added by csr_from_arcs: the graph
       // is symmetric whatever the rounding of the two searches.
       for (const auto& [j, d2] : found)

@@ -5,18 +5,20 @@
 // The paper does not say how its points are joined into a graph; ours is the
 // symmetrised k-nearest-neighbour graph (an edge when either point is among
 // the other's k nearest) or the radius graph, edge weight the Euclidean
-// distance, stored as CSR. Neighbours come from nanoflann's k-d tree (L2).
+// distance, stored as CSR. Neighbours come from the project's k-d tree
+// (methods/common/point_index.hpp, nanoflann, leaf size 10).
 // Building costs one kNN query per point, O(n log n); a query is Dijkstra or
 // A* with a binary heap, O((V + E) log V) with E <= 2 k V, and stops at the
 // goal. eggplant-lw 2.2 quotes Dijkstra as O(n²): that is the array-scan
 // version, not a property of the problem.
 //
 // Locality: a k-d tree query touches points that are close in space; in a
-// cloud stored in scan or random order they are far apart in memory. Ordering
-// the points along a Morton (Z-order) curve first (morton_order) made the
-// kNN queries 3.2x and a tip-to-tip Dijkstra 3x faster at 1M points
-// (tests/bench/geodesic_bench.cpp; performance.md: 3x); the geodesic methods
-// do it on a copy, callers here work on whatever order they pass.
+// cloud stored in scan or random order they are far apart in memory.
+// Ordering the points along a Morton (Z-order) curve first (morton_order)
+// makes the kNN queries and a tip-to-tip search several times faster on
+// large clouds (performance.md; tests/bench/geodesic_bench.cpp times it);
+// the geodesic methods do it on a copy, callers here work on whatever order
+// they pass.
 //
 // Thread safety: every function is pure; concurrent calls on shared const
 // inputs are safe.
@@ -72,7 +74,7 @@ struct NeighbourhoodGraphOptions {
 // that goes i-th. Ties keep input order, so the result is deterministic.
 [[nodiscard]] std::vector<std::uint32_t> morton_order(std::span<const Vec3> points);
 
-// k nearest neighbours of every point with a nanoflann k-d tree. Throws
+// k nearest neighbours of every point (PointIndex, leaf size 10). Throws
 // tb::Error naming `method` when k < 1 or there are more than 2^32 - 1 points.
 [[nodiscard]] KnnTable nearest_neighbours(std::span<const Vec3> points, int k, const std::string& method);
 
