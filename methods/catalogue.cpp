@@ -6,14 +6,20 @@
 #include <fmt/format.h>
 
 #include "methods/angle/pca_normal.hpp"
+#include "methods/area/boundary_polygon.hpp"
+#include "methods/lw/boundary_polygon.hpp"
+#include "methods/lw/chord.hpp"
+#include "methods/lw/cross_section.hpp"
+#include "methods/lw/cutting_plane.hpp"
+#include "methods/lw/geodesic_astar.hpp"
+#include "methods/lw/geodesic_dijkstra.hpp"
+#include "methods/lw/geodesic_dijkstra_smoothed.hpp"
 #include "methods/lw/pca_box.hpp"
 #include "methods/method.hpp"
 
 namespace tb {
 
 // Transitional (issue 12): families not yet converted register from their own files.
-void register_lw_plane_methods(MethodCatalogue& catalogue);
-void register_lw_geodesic_methods(MethodCatalogue& catalogue);
 void register_area_leaf_methods(MethodCatalogue& catalogue);
 void register_area_plant_methods(MethodCatalogue& catalogue);
 void register_height_methods(MethodCatalogue& catalogue);
@@ -23,9 +29,15 @@ const MethodCatalogue& builtin_methods() {
   static const MethodCatalogue catalogue = [] {
     MethodCatalogue c;
     c.add(lw_pca_box_method());
+    c.add(lw_cross_section_method());
+    c.add(lw_cutting_plane_method());
+    c.add(lw_boundary_polygon_method());
+    c.add(lw_chord_method());
+    c.add(lw_geodesic_dijkstra_method());
+    c.add(lw_geodesic_astar_method());
+    c.add(lw_geodesic_dijkstra_smoothed_method());
     c.add(angle_pca_normal_method());
-    register_lw_plane_methods(c);
-    register_lw_geodesic_methods(c);
+    c.add(area_boundary_polygon_method());
     register_area_leaf_methods(c);
     register_area_plant_methods(c);
     register_height_methods(c);

@@ -1,11 +1,10 @@
 // Registration of the leaf-level area and perimeter methods: area.gpt_mesh
 // and perimeter.boundary_edges (corn-kinect; mvs-ornamentals II-G-1 ref.
 // [59]), area.projection_2d (mvs-ornamentals II-G-1 ref. [14]) and
-// area.facet_delaunay (mvs-ornamentals II-G-1 a-d) and area.boundary_polygon
-// (corn-tof 2.4.2, Alg. 4). Each method lives in its own header/source pair
-// in this folder.
+// area.facet_delaunay (mvs-ornamentals II-G-1 a-d); area.boundary_polygon
+// (corn-tof 2.4.2, Alg. 4) has its own line in methods/catalogue.cpp. Each
+// method lives in its own header/source pair in this folder.
 #include "methods/area/boundary_edges.hpp"
-#include "methods/area/boundary_polygon.hpp"
 #include "methods/area/facet_delaunay.hpp"
 #include "methods/area/gpt_mesh.hpp"
 #include "methods/area/projection_2d.hpp"
@@ -18,7 +17,6 @@ void register_area_leaf_methods(MethodCatalogue& registry) {
   register_perimeter_boundary_edges(registry);
   register_area_projection_2d(registry);
   register_area_facet_delaunay(registry);
-  register_area_boundary_polygon(registry);
 }
 
 }  // namespace tb

@@ -1,13 +1,14 @@
 // area.boundary_polygon: leaf area as the area of the strip boundary polygon
 // of corn-tof 2.4.2, Alg. 4 ("the leaf area was calculated as the sum of the
 // areas of the triangles in a tessellation of the boundary polygon"), t_x =
-// 0.002 m (3.4). The polygon and its tessellation are lw.boundary_polygon's
-// (methods/lw/boundary_polygon.hpp, which documents every step and choice:
-// the leaf's PCA frame instead of the scanner's axes, strips widened to
-// min_strip_spacings median spacings on sparse clouds, the quad
-// tessellation); this method is that computation reported as leaf_area
-// alone, under its own id, so that the area family can be run and scored
-// without the strap-leaf length that lw.boundary_polygon also reports.
+// 0.002 m (3.4). The polygon, its tessellation and its options are shared
+// with lw.boundary_polygon (methods/common/boundary_polygon.hpp, which
+// documents every step and choice: the leaf's PCA frame instead of the
+// scanner's axes, strips widened to min_strip_spacings median spacings on
+// sparse clouds, the quad tessellation); this method is that computation
+// reported as leaf_area alone, under its own id, so that the area family can
+// be run and scored without the strap-leaf length that lw.boundary_polygon
+// also reports.
 //
 // What it measures: the area inside the polygon through each strip's two
 // lateral extremes, tessellated in 3-D by one quad per pair of strips.
@@ -38,37 +39,22 @@
 //  - Holes and concave margins are bridged: the polygon is monotone along
 //    the leaf's length.
 //
-// Preconditions: at least 3 points, not all coincident, not collinear;
-// strip_width > 0. Throws tb::Error naming area.boundary_polygon.
-// Deterministic. Cost: two O(n) passes plus the strip spacing estimate,
-// the same as lw.boundary_polygon (COST below).
-// COST (tests/bench/area_leaf_bench.cpp, Release build at -O2; a 20 x 8 cm
-// leaf bent on R = 0.2 m, 0.5 mm noise; 2 cores shared with other sessions
-// at load 2-4, so wall times are good to about +-30 %; each beside its
-// comparison from the same run):
-//   area.boundary_polygon  10k 1.15 ms, 100k 7.2 ms, 1M 59 ms
-//   lw.boundary_polygon (the same computation): 1.07 ms, 7.5 ms, 68 ms; the
-//   PCA frame alone 0.05 ms, 0.45 ms, 4.5 ms.
+// Preconditions: at least 3 points, not all coincident, not collinear.
+// Deterministic. Two O(n) passes plus the strip spacing estimate, as
+// lw.boundary_polygon.
 #pragma once
 
-#include <cstddef>
-
 #include "core/sample.hpp"
-#include "methods/lw/boundary_polygon.hpp"
+#include "methods/common/boundary_polygon.hpp"
 #include "methods/method.hpp"
 
 namespace tb {
 
-struct AreaBoundaryPolygonResult {
-  double leaf_area = 0.0;    // m², area of the strip tessellation of the boundary polygon
-  double strip_width = 0.0;  // m, t_x, or wider on a sparse cloud (lw.boundary_polygon)
-  std::size_t strips = 0;    // strips holding at least one point
-};
+// The polygon's leaf_area is the measurement; the rest says how it was made.
+[[nodiscard]] BoundaryPolygonResult area_boundary_polygon(const PointCloud& leaf,
+                                                          const BoundaryPolygonOptions& options = {});
 
-// Options are lw.boundary_polygon's (t_x = 0.002 m, min_strip_spacings 4).
-[[nodiscard]] AreaBoundaryPolygonResult area_boundary_polygon(const PointCloud& leaf,
-                                                              const BoundaryPolygonOptions& options = {});
-
-void register_area_boundary_polygon(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method area_boundary_polygon_method();
 
 }  // namespace tb

@@ -4,6 +4,14 @@
 
 namespace tb {
 
+const OptionTable<KeyPointOptions>& KeyPointOptions::table() {
+  static const auto t = OptionTable<KeyPointOptions>().flag(
+      "use_sample_key_points", &KeyPointOptions::use_sample_key_points,
+      "take the key points from the sample where it has them, else the automatic PCA-box rule",
+      "eggplant-lw 2.2 (p_lstart picked by hand)");
+  return t;
+}
+
 std::string LeafKeyPoints::note() const {
   if (length_from_sample && width_from_sample) return "key points: from the sample";
   if (!length_from_sample && !width_from_sample) return "key points: automatic (PCA box extremes, eggplant-lw 2.2)";

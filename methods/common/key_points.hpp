@@ -23,8 +23,17 @@
 
 #include "core/sample.hpp"
 #include "methods/common/pca.hpp"
+#include "methods/options.hpp"
 
 namespace tb {
+
+// The key-point mode of every length and width method that starts from key
+// points (lw.chord, lw.cross_section, lw.cutting_plane, lw.geodesic_*):
+// their options derive from it.
+struct KeyPointOptions {
+  bool use_sample_key_points = true;  // from the sample where it has them, else automatic
+  [[nodiscard]] static const OptionTable<KeyPointOptions>& table();
+};
 
 struct LeafKeyPoints {
   Vec3 length_start, length_end;  // p_lstart (base), p_lend (tip)

@@ -10,6 +10,26 @@
 
 namespace tb {
 
+const OptionTable<SlabOptions>& SlabOptions::table() {
+  using O = SlabOptions;
+  static const auto t =
+      OptionTable<O>()
+          .option("slab_half_width", &O::slab_half_width, Range::closed(0.0, 1.0), "m",
+                  "half-width of the slab of cut points around each plane; 0 = slab_spacings x median point spacing",
+                  "ours: eggplant-lw 2.2 cuts a surface model, a cloud needs a slab")
+          .option("slab_spacings", &O::slab_spacings, Range::closed(0.1, 20.0), "",
+                  "automatic slab half-width in median nearest-neighbour spacings (when slab_half_width = 0)",
+                  "ours: sensitivity sweep in tests/methods/common/slab_polyline_test.cpp")
+          .option("bin_width", &O::bin_width, Range::closed(0.0, 1.0), "m",
+                  "0 = sum the distances between neighbouring cut points (eggplant-lw 3); > 0 = mean cut point per "
+                  "bin of this width along the chord first (de-noising)",
+                  "eggplant-lw 3 (0); binning ours")
+          .flag("project_to_plane", &O::project_to_plane,
+                "move cut points onto the plane before summing (the intersection points lie in the plane)",
+                "ours: without it the length grows with the slab");
+  return t;
+}
+
 SlabCut slab_polyline(std::span<const Vec3> points, const Vec3& start, const Vec3& end, const Vec3& plane_normal,
                       const SlabPolylineOptions& options, const std::string& method, const std::string& what) {
   const Vec3 chord = end - start;

@@ -34,7 +34,7 @@
 //
 // Noise zigzag: on a noisy cloud neighbours differ by the noise across the
 // surface as well as by their step along it, so the neighbour sum grows with
-// noise (measured in tests/methods/lw_slab_polyline_test.cpp). The option
+// noise (measured in tests/methods/common/slab_polyline_test.cpp). The option
 // bin_width (ours, off by default so that the default is the paper's
 // method) replaces the points of each bin of that width along the chord by
 // their mean before summing.
@@ -102,25 +102,14 @@ struct SlabCut {
 [[nodiscard]] double slab_half_width(std::span<const Vec3> points, const PcaFrame& frame, double fixed,
                                      double spacings, const std::string& method);
 
-// The slab options of lw.cross_section and lw.cutting_plane, described once
-// for both (`Opts` has the fields slab_half_width, slab_spacings, bin_width,
-// project_to_plane).
-template <class Opts>
-void describe_slab_options(OptionBinder<Opts>& binder) {
-  binder
-      .option("slab_half_width", &Opts::slab_half_width, 0.0, 1.0, "m",
-              "half-width of the slab of cut points around each plane; 0 = slab_spacings x median point spacing",
-              "ours: eggplant-lw 2.2 cuts a surface model, a cloud needs a slab")
-      .option("slab_spacings", &Opts::slab_spacings, 0.1, 20.0, "",
-              "automatic slab half-width in median nearest-neighbour spacings (when slab_half_width = 0)",
-              "ours: sensitivity sweep in tests/methods/lw_slab_polyline_test.cpp")
-      .option("bin_width", &Opts::bin_width, 0.0, 1.0, "m",
-              "0 = sum the distances between neighbouring cut points (eggplant-lw 3); > 0 = mean cut point per bin "
-              "of this width along the chord first (de-noising)",
-              "eggplant-lw 3 (0); binning ours")
-      .option("project_to_plane", &Opts::project_to_plane, 0, 1, "",
-              "move cut points onto the plane before summing (the intersection points lie in the plane)",
-              "ours: without it the length grows with the slab");
-}
+// The slab options of lw.cross_section and lw.cutting_plane, declared once
+// for both: their options structs derive from it.
+struct SlabOptions {
+  double slab_half_width = 0.0;  // m; 0 = slab_spacings x the median point spacing
+  double slab_spacings = 1.0;
+  double bin_width = 0.0;        // m; 0 = the paper's neighbour sum
+  bool project_to_plane = true;
+  [[nodiscard]] static const OptionTable<SlabOptions>& table();
+};
 
 }  // namespace tb

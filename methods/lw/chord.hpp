@@ -9,7 +9,7 @@
 // base and tip", not "how long is the midrib".
 //
 // Key points: from the sample where it has them (option
-// use_sample_key_points, default true), else the automatic rule of
+// use_sample_key_points), else the automatic rule of
 // eggplant-lw 2.2 (methods/common/key_points.hpp).
 //
 // Preconditions: at least 3 points, not all coincident, not collinear (the
@@ -24,9 +24,8 @@
 
 namespace tb {
 
-struct ChordOptions {
-  bool use_sample_key_points = true;  // sample's key points where given, else automatic (eggplant-lw 2.2)
-};
+// The key-point mode is its only option (methods/common/key_points.hpp).
+using ChordOptions = KeyPointOptions;
 
 struct ChordResult {
   double leaf_length = 0.0;  // m, |p_lend - p_lstart|
@@ -36,6 +35,7 @@ struct ChordResult {
 
 [[nodiscard]] ChordResult lw_chord(const Sample& leaf, const ChordOptions& options = {});
 
-void register_lw_chord(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method lw_chord_method();
 
 }  // namespace tb

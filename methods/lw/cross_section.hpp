@@ -20,12 +20,12 @@
 // thickness"): on a strap arched so that its sagitta exceeds its width, w
 // is the width direction, the length plane misses the arch between its ends
 // and the method fails (no cut points) or returns about the chord; crop
-// maize leaves do this (tests/methods/lw_plane_test.cpp,
+// maize leaves do this (tests/methods/lw/cutting_plane_test.cpp,
 // LwCuttingPlane.ArchedStrapKeepsTheMidribWhereThePcaFrameFails), and
 // lw.cutting_plane, which needs no frame, does not.
 //
 // Key points: from the sample where it has them (option
-// use_sample_key_points, default true; eggplant-lw picked p_lstart by hand),
+// use_sample_key_points; eggplant-lw picked p_lstart by hand),
 // else the paper's automatic rule (methods/common/key_points.hpp).
 //
 // Preconditions: at least 3 points, not all coincident, not collinear; the
@@ -40,12 +40,10 @@
 
 namespace tb {
 
-struct CrossSectionOptions {
-  bool use_sample_key_points = true;  // sample's key points where given, else automatic (eggplant-lw 2.2)
-  double slab_half_width = 0.0;       // m, [0, 1]; 0 = automatic (ours)
-  double slab_spacings = 1.0;         // automatic half-width in median spacings, [0.1, 20] (ours)
-  double bin_width = 0.0;             // m, [0, 1]; 0 = neighbour sum (eggplant-lw 3)
-  bool project_to_plane = true;       // (ours)
+// The key-point mode and the slab (methods/common/key_points.hpp,
+// slab_polyline.hpp).
+struct CrossSectionOptions : KeyPointOptions, SlabOptions {
+  [[nodiscard]] static const OptionTable<CrossSectionOptions>& table();
 };
 
 struct CrossSectionResult {
@@ -59,6 +57,7 @@ struct CrossSectionResult {
 
 [[nodiscard]] CrossSectionResult lw_cross_section(const Sample& leaf, const CrossSectionOptions& options = {});
 
-void register_lw_cross_section(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method lw_cross_section_method();
 
 }  // namespace tb

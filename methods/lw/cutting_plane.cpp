@@ -10,6 +10,21 @@
 #include "core/error.hpp"
 
 namespace tb {
+
+const OptionTable<CuttingPlaneOptions>& CuttingPlaneOptions::table() {
+  using O = CuttingPlaneOptions;
+  static const auto t =
+      OptionTable<O>()
+          .include(KeyPointOptions::table())
+          .include(SlabOptions::table())
+          .option("max_offset_angle_deg", &O::max_offset_angle_deg, Range::closed(0.0, 90.0), "deg",
+                  "p_target's offset from the chord must lie within this angle of the leaf's normal there, else the "
+                  "plane through the key points holding that normal is used",
+                  "ours: eggplant-lw 2.2 assumes the three points fix a plane across the leaf; on a flat leaf they "
+                  "do not");
+  return t;
+}
+
 namespace {
 
 constexpr const char* kId = "lw.cutting_plane";
@@ -19,23 +34,6 @@ constexpr double kLocalRadius = 5.0;
 // A three-point plane whose slab holds more than this many times the points
 // of the perpendicular plane's grazes the leaf (ours; see cut_through).
 constexpr double kGrazing = 2.0;
-
-const OptionBinder<CuttingPlaneOptions>& binder() {
-  static const OptionBinder<CuttingPlaneOptions> b = [] {
-    OptionBinder<CuttingPlaneOptions> o;
-    o.option("use_sample_key_points", &CuttingPlaneOptions::use_sample_key_points, 0, 1, "",
-             "take the key points from the sample where it has them, else the automatic PCA-box rule",
-             "eggplant-lw 2.2 (p_lstart picked by hand)");
-    describe_slab_options(o);
-    o.option("max_offset_angle_deg", &CuttingPlaneOptions::max_offset_angle_deg, 0.0, 90.0, "deg",
-             "p_target's offset from the chord must lie within this angle of the leaf's normal there, else the "
-             "plane through the key points holding that normal is used",
-             "ours: eggplant-lw 2.2 assumes the three points fix a plane across the leaf; on a flat leaf they do "
-             "not");
-    return o;
-  }();
-  return b;
-}
 
 // The leaf's normal near `centre`: least-variance axis of the points within
 // `radius` (ours); `fallback` when fewer than 3 points or they are collinear.
@@ -63,7 +61,7 @@ CuttingPlaneCut cut_through(std::span<const Vec3> pts, const Vec3& start, const 
   constexpr double kDeg = 180.0 / std::numbers::pi;
   CuttingPlaneCut c;
   const Vec3 d = end - start;
-  if (d.norm() == 0.0) fail(fmt::format("{}: {}: the two key points coincide", kId, what));
+  if (d.norm() == 0.0) fail(fmt::format("{}: the two key points coincide", what));
   const Vec3 dn = d.normalized();
   const Vec3 center = 0.5 * (start + end);       // eq. 3, 5
   c.target = pts[nearest_point(pts, center)];     // eq. 4, 6
@@ -95,9 +93,8 @@ CuttingPlaneCut cut_through(std::span<const Vec3> pts, const Vec3& start, const 
     c.fell_back = true;
     const Vec3 n = d.cross(c.local_normal);
     if (!(n.norm() > 1e-9 * d.norm()))
-      fail(fmt::format("{}: {}: the three points do not fix a cut and the key points' chord is along the leaf "
-                       "normal",
-                       kId, what));
+      fail(fmt::format("{}: the three points do not fix a cut and the key points' chord is along the leaf normal",
+                       what));
     c.normal = n.normalized();
     options.leaf_normal = c.local_normal;
   } else {
@@ -113,6 +110,7 @@ CuttingPlaneCut cut_through(std::span<const Vec3> pts, const Vec3& start, const 
 }  // namespace
 
 CuttingPlaneResult lw_cutting_plane(const Sample& leaf, const CuttingPlaneOptions& options) {
+  CuttingPlaneOptions::table().check(options);
   const auto& pts = leaf.cloud.points;
   const PcaFrame frame = pca_frame(pts, kId);
   CuttingPlaneResult r;
@@ -128,29 +126,29 @@ CuttingPlaneResult lw_cutting_plane(const Sample& leaf, const CuttingPlaneOption
   return r;
 }
 
-void register_lw_cutting_plane(MethodCatalogue& registry) {
-  Method m;
-  m.id = kId;
-  m.level = Level::Leaf;
-  m.traits = {Trait::LeafLength, Trait::LeafWidth};
-  m.citation = {"eggplant-lw", "2.2, eq. 3-6, Fig. 5b-c, Alg. 2"};
-  m.summary = "cuts by the planes through the key points and the leaf point nearest their midpoint, polyline lengths";
-  m.options = binder().specs();
-  m.measure = [](const Sample& s, const MethodCall& call) {
-    const auto r = lw_cutting_plane(s, binder().apply(kId, call.settings));
-    Measurement out;
-    out.values[Trait::LeafLength] = r.leaf_length;
-    out.values[Trait::LeafWidth] = r.leaf_width;
-    out.notes.push_back(r.key_points.note());
-    if (r.length.fell_back || r.width.fell_back)
-      out.notes.push_back(fmt::format("plane perpendicular to the leaf used for the {} (the three points fix no "
-                                      "plane across the leaf)",
-                                      r.length.fell_back && r.width.fell_back ? "length and width"
-                                      : r.length.fell_back                    ? "length"
-                                                                              : "width"));
-    return out;
-  };
-  registry.add(std::move(m));
+Method lw_cutting_plane_method() {
+  return make_method<CuttingPlaneOptions>(
+      {.id = kId,
+       .level = Level::Leaf,
+       .traits = {Trait::LeafLength, Trait::LeafWidth},
+       .citation = {"eggplant-lw", "2.2, eq. 3-6, Fig. 5b-c, Alg. 2"},
+       .summary =
+           "cuts by the planes through the key points and the leaf point nearest their midpoint, polyline lengths"},
+      [](const Sample& s, const CuttingPlaneOptions& o) {
+        const auto r = lw_cutting_plane(s, o);
+        Measurement out;
+        out.values[Trait::LeafLength] = r.leaf_length;
+        out.values[Trait::LeafWidth] = r.leaf_width;
+        out.details["slab_half_width_m"] = r.slab_half_width;
+        out.notes.push_back(r.key_points.note());
+        if (r.length.fell_back || r.width.fell_back)
+          out.notes.push_back(fmt::format("plane perpendicular to the leaf used for the {} (the three points fix "
+                                          "no plane across the leaf)",
+                                          r.length.fell_back && r.width.fell_back ? "length and width"
+                                          : r.length.fell_back                    ? "length"
+                                                                                  : "width"));
+        return out;
+      });
 }
 
 }  // namespace tb

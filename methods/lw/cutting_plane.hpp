@@ -26,7 +26,7 @@
 // says so in its notes, when
 //   - the three points are collinear;
 //   - p_target's offset from the chord makes more than max_offset_angle_deg
-//     (default 30) with that normal (it lies beside the chord, not across);
+//     with that normal (it lies beside the chord, not across);
 //   - the three-point plane grazes the leaf: its slab holds more than twice
 //     the points of the perpendicular plane's, so it runs along the surface
 //     over a stretch (a curled real maize leaf).
@@ -37,7 +37,7 @@
 // midrib (the frame is still used for automatic key points and the slab's
 // point spacing). A kept plane's slab points slide onto it parallel to the
 // leaf at p_target (slab_polyline.hpp). The sweep
-// (LwCuttingPlane.OffsetAngleSensitivity in tests/methods/lw_plane_test.cpp,
+// (LwCuttingPlane.OffsetAngleSensitivity in tests/methods/lw/cutting_plane_test.cpp,
 // 90 crop leaves): every cut within 0.7 % noise-free and 1.2 % at 0.5 mm
 // noise with 5 mm bins, whatever the threshold in 15-90 degrees (at 90 the
 // grazing rule alone catches the planes in the leaf); lower thresholds only
@@ -59,13 +59,11 @@
 
 namespace tb {
 
-struct CuttingPlaneOptions {
-  bool use_sample_key_points = true;   // sample's key points where given, else automatic (eggplant-lw 2.2)
-  double slab_half_width = 0.0;        // m, [0, 1]; 0 = automatic (ours)
-  double slab_spacings = 1.0;          // automatic half-width in median spacings, [0.1, 20] (ours)
-  double bin_width = 0.0;              // m, [0, 1]; 0 = neighbour sum (eggplant-lw 3)
-  bool project_to_plane = true;        // (ours)
-  double max_offset_angle_deg = 30.0;  // deg, [0, 90]: wider offsets fall back to the cross-section plane (ours)
+// The key-point mode, the slab (methods/common/key_points.hpp,
+// slab_polyline.hpp) and the offset rule above.
+struct CuttingPlaneOptions : KeyPointOptions, SlabOptions {
+  double max_offset_angle_deg = 30.0;  // wider offsets fall back to the plane holding the leaf's normal
+  [[nodiscard]] static const OptionTable<CuttingPlaneOptions>& table();
 };
 
 // One cut: the plane used and how it was found.
@@ -90,6 +88,7 @@ struct CuttingPlaneResult {
 
 [[nodiscard]] CuttingPlaneResult lw_cutting_plane(const Sample& leaf, const CuttingPlaneOptions& options = {});
 
-void register_lw_cutting_plane(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method lw_cutting_plane_method();
 
 }  // namespace tb

@@ -10,7 +10,9 @@
 #include <nanoflann.hpp>
 
 #include "methods/common/key_points.hpp"
-#include "methods/lw/geodesic.hpp"
+#include "methods/lw/geodesic_astar.hpp"
+#include "methods/lw/geodesic_dijkstra.hpp"
+#include "methods/lw/geodesic_dijkstra_smoothed.hpp"
 #include "synthetic/analytic_leaf.hpp"
 
 namespace {
@@ -82,7 +84,7 @@ void BM_geodesic_graph(benchmark::State& state) {
   const auto& pts = leaf(points_of(state)).cloud.points;
   std::size_t arcs = 0;
   for (auto _ : state) {
-    const auto g = tb::geodesic_graph(pts, {}, "bench");
+    const auto g = tb::geodesic_graph(pts, {}, tb::GeodesicSmoothing::none(), "bench");
     arcs = g.graph.arc_count();
     benchmark::DoNotOptimize(g.graph.weights.data());
   }
@@ -108,7 +110,7 @@ void BM_geodesic_graph_cloud_smoothed(benchmark::State& state) {
   tb::SmoothedGeodesicOptions o;
   o.smoothing_passes = 1;
   for (auto _ : state) {
-    const auto g = tb::geodesic_graph(pts, o, "bench");
+    const auto g = tb::geodesic_graph(pts, o, o, "bench");
     benchmark::DoNotOptimize(g.graph.weights.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -120,7 +122,7 @@ void BM_search_tip_to_tip(benchmark::State& state) {
   const auto& s = leaf(points_of(state));
   tb::GeodesicGraph g;
   if (Morton) {
-    g = tb::geodesic_graph(s.cloud.points, {}, "bench");
+    g = tb::geodesic_graph(s.cloud.points, {}, tb::GeodesicSmoothing::none(), "bench");
   } else {
     g.points = s.cloud.points;
     g.graph = tb::symmetric_knn_graph(tb::nearest_neighbours(g.points, kNeighbours, "bench"), kNeighbours, g.points);

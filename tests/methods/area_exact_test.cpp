@@ -475,11 +475,11 @@ TEST(AreaExact, BadOptionsThrowNamingTheMethodAndValue) {
   BoundaryPolygonOptions b;
   b.strip_width = 0;
   EXPECT_EQ(message_of([&] { (void)area_boundary_polygon(c, b); }),
-            "area.boundary_polygon: strip_width must be > 0, got 0");
+            "option strip_width = 0 is outside its valid range [1e-05, 1]");
   b = {};
   b.min_strip_spacings = -1;
   EXPECT_EQ(message_of([&] { (void)area_boundary_polygon(c, b); }),
-            "area.boundary_polygon: min_strip_spacings must be >= 0, got -1");
+            "option min_strip_spacings = -1 is outside its valid range [0, 100]");
 }
 
 // --- registration -----------------------------------------------------------

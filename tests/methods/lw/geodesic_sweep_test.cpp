@@ -1,4 +1,5 @@
-// Findings about the geodesic methods (eggplant-lw 2.2), measured on
+// Findings about the geodesic methods (eggplant-lw 2.2: lw.geodesic_dijkstra
+// and our lw.geodesic_dijkstra_smoothed), measured on
 // synthetic leaves with exact truth and asserted as findings, not hidden
 // behind tolerances:
 //   GeodesicZigzag       a shortest path through a noisy cloud zigzags
@@ -15,7 +16,8 @@
 #include <numbers>
 
 #include "core/random.hpp"
-#include "methods/lw/geodesic.hpp"
+#include "methods/lw/geodesic_dijkstra.hpp"
+#include "methods/lw/geodesic_dijkstra_smoothed.hpp"
 #include "support/errors.hpp"
 #include "synthetic/analytic_leaf.hpp"
 

@@ -1,6 +1,4 @@
-// The geodesic length and width methods (eggplant-lw 2.2) and our smoothed
-// variant; see geodesic.hpp. Registration is in geodesic_methods.cpp.
-#include "methods/lw/geodesic.hpp"
+#include "methods/common/geodesic_paths.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -11,27 +9,47 @@
 #include "methods/common/pca.hpp"
 
 namespace tb {
+
+const OptionTable<GeodesicOptions>& GeodesicOptions::table() {
+  using O = GeodesicOptions;
+  static const auto t =
+      OptionTable<O>()
+          .option("neighbours", &O::neighbours, Range::closed(2, 64), "count",
+                  "k of the symmetrised k-nearest-neighbour graph the path runs on",
+                  "ours: the paper names no graph; 8 is the largest k that never jumped a fold 4 point spacings "
+                  "wide; its paths are about 4 % too long (tests/methods/lw/geodesic_sweep_test.cpp, "
+                  "GeodesicSensitivity)")
+          .option("graph_radius", &O::graph_radius, Range::closed(0.0, 1.0), "m",
+                  "> 0: join every pair of points closer than this instead of the kNN graph",
+                  "ours: the radius graph is the common alternative")
+          .option("fragment_share", &O::fragment_share, Range::closed(0.0, 0.5), "",
+                  "largest share of points outside the graph's largest component that is ignored as fragments "
+                  "(key points snapped into the largest component)",
+                  "ours: the paper's leaves were cleaned by hand; real scans carry stray clusters (1 % on a real "
+                  "soybean leaf, 5-6 mm off the blade, where the automatic length end landed); a leaf split into "
+                  "large parts should fail loudly")
+          .include(KeyPointOptions::table());
+  return t;
+}
+
+const OptionTable<GeodesicSmoothing>& GeodesicSmoothing::table() {
+  using O = GeodesicSmoothing;
+  static const auto t =
+      OptionTable<O>()
+          .option("path_smoothing_vertices", &O::path_smoothing_vertices, Range::closed(0, 50), "count",
+                  "half-window of the moving average over the path's vertices (0: none)",
+                  "ours: 4 leaves ±1.3 % from 0 to 3 mm of noise at 1-4 points/mm² "
+                  "(tests/methods/lw/geodesic_sweep_test.cpp, GeodesicZigzag)")
+          .option("smoothing_passes", &O::smoothing_passes, Range::closed(0, 10), "count",
+                  "passes projecting every point onto its neighbourhood's plane before the search (0: none)",
+                  "ours: off; removes the noise zigzag but not the graph stretch, and shrinks the leaf at >= 2 mm "
+                  "noise")
+          .option("smoothing_neighbours", &O::smoothing_neighbours, Range::closed(3, 100), "count",
+                  "neighbours of each local plane fit", "ours: 24 averages the normal noise down about fivefold");
+  return t;
+}
+
 namespace {  // file-local helpers (internal linkage: no clash with other files' helpers)
-
-enum class Search { Dijkstra, AStar };
-
-void check_graph_options(const std::string& id, const GeodesicOptions& o) {
-  if (o.neighbours < 2 || o.neighbours > 64)
-    fail(fmt::format("{}: neighbours must be in [2, 64], got {}", id, o.neighbours));
-  if (!(o.graph_radius >= 0.0 && o.graph_radius <= 1.0))
-    fail(fmt::format("{}: graph_radius must be in [0, 1] m, got {}", id, o.graph_radius));
-  if (!(o.fragment_share >= 0.0 && o.fragment_share <= 0.5))
-    fail(fmt::format("{}: fragment_share must be in [0, 0.5], got {}", id, o.fragment_share));
-}
-
-void check_smoothing_options(const std::string& id, const SmoothedGeodesicOptions& o) {
-  if (o.smoothing_neighbours < 3 || o.smoothing_neighbours > 100)
-    fail(fmt::format("{}: smoothing_neighbours must be in [3, 100], got {}", id, o.smoothing_neighbours));
-  if (o.smoothing_passes < 0 || o.smoothing_passes > 10)
-    fail(fmt::format("{}: smoothing_passes must be in [0, 10], got {}", id, o.smoothing_passes));
-  if (o.path_smoothing_vertices < 0 || o.path_smoothing_vertices > 50)
-    fail(fmt::format("{}: path_smoothing_vertices must be in [0, 50], got {}", id, o.path_smoothing_vertices));
-}
 
 std::string graph_name(const GeodesicOptions& o) {
   return o.graph_radius > 0.0 ? fmt::format("radius {:g} mm", o.graph_radius * 1e3)
@@ -58,8 +76,9 @@ Snapping snapping(const GeodesicGraph& g, const GeodesicOptions& o) {
 
 // One key-point pair: snap both to graph vertices, search, and on failure say
 // which components the ends fell into.
-GeodesicPath measure_path(const char* id, Search search, const char* trait, const GeodesicGraph& g, const Snapping& snap,
-                          const Vec3& from, const Vec3& to, const GeodesicOptions& o, bool* moved_off_fragment) {
+GeodesicPath measure_path(const std::string& id, GeodesicSearch search, const char* trait, const GeodesicGraph& g,
+                          const Snapping& snap, const Vec3& from, const Vec3& to, const GeodesicOptions& o,
+                          bool* moved_off_fragment) {
   const auto snap_one = [&](const Vec3& p) {
     const std::uint32_t v = g.vertex_near(p);
     if (!snap.main_only || snap.components.label[v] == snap.main) return v;
@@ -73,7 +92,7 @@ GeodesicPath measure_path(const char* id, Search search, const char* trait, cons
   };
   const std::uint32_t s = snap_one(from), t = snap_one(to);
   const auto positions = g.vertex_positions();
-  const ShortestPath path = search == Search::AStar ? astar(g.graph, positions, s, t) : dijkstra(g.graph, s, t);
+  const ShortestPath path = search == GeodesicSearch::AStar ? astar(g.graph, positions, s, t) : dijkstra(g.graph, s, t);
   if (!path.reached()) {
     const Components& c = snap.components;
     fail(fmt::format("{}: the {} key points are not connected in the {} graph: the start lies in a component of {} "
@@ -90,22 +109,23 @@ GeodesicPath measure_path(const char* id, Search search, const char* trait, cons
   return out;
 }
 
-GeodesicResult measure_leaf(const char* id, Search search, const Sample& leaf, const SmoothedGeodesicOptions& o) {
-  check_graph_options(id, o);
-  check_smoothing_options(id, o);
+}  // namespace
+
+GeodesicResult geodesic_leaf_paths(const Sample& leaf, GeodesicSearch search, const GeodesicOptions& o,
+                                   const GeodesicSmoothing& smoothing, const std::string& id) {
   const PcaFrame frame = pca_frame(leaf.cloud.points, id);  // fewer than 3, coincident, collinear: refused here
   GeodesicResult r;
   r.key_points = leaf_key_points(leaf, frame, o.use_sample_key_points);
-  const GeodesicGraph g = geodesic_graph(leaf.cloud.points, o, id);
+  const GeodesicGraph g = geodesic_graph(leaf.cloud.points, o, smoothing, id);
   r.graph_edges = g.graph.arc_count() / 2;
   const Snapping snap = snapping(g, o);
   r.length_path = measure_path(id, search, "leaf_length", g, snap, r.key_points.length_start, r.key_points.length_end,
                                o, &r.moved_off_fragment);
   r.width_path = measure_path(id, search, "leaf_width", g, snap, r.key_points.width_start, r.key_points.width_end, o,
                               &r.moved_off_fragment);
-  if (o.path_smoothing_vertices > 0)
+  if (smoothing.path_smoothing_vertices > 0)
     for (GeodesicPath* path : {&r.length_path, &r.width_path}) {
-      path->points = moving_average(path->points, o.path_smoothing_vertices);
+      path->points = moving_average(path->points, smoothing.path_smoothing_vertices);
       double sum = 0.0;
       for (std::size_t i = 1; i < path->points.size(); ++i) sum += (path->points[i] - path->points[i - 1]).norm();
       path->length = sum;
@@ -115,16 +135,18 @@ GeodesicResult measure_leaf(const char* id, Search search, const Sample& leaf, c
   return r;
 }
 
-// The paper's methods: the graph options, no smoothing.
-SmoothedGeodesicOptions unsmoothed(const GeodesicOptions& o) {
-  SmoothedGeodesicOptions s;
-  static_cast<GeodesicOptions&>(s) = o;
-  s.smoothing_passes = 0;
-  s.path_smoothing_vertices = 0;
-  return s;
+Measurement geodesic_measurement(const GeodesicResult& r, const GeodesicOptions& o) {
+  Measurement out;
+  out.values[Trait::LeafLength] = r.leaf_length;
+  out.values[Trait::LeafWidth] = r.leaf_width;
+  out.details["graph_edges"] = static_cast<double>(r.graph_edges);
+  out.details["length_expanded"] = static_cast<double>(r.length_path.expanded);
+  out.details["width_expanded"] = static_cast<double>(r.width_path.expanded);
+  out.notes.push_back(r.key_points.note());
+  out.notes.push_back("graph: " + graph_name(o));
+  if (r.moved_off_fragment) out.notes.push_back("key points: snapped into the largest graph component (fragments ignored)");
+  return out;
 }
-
-}  // namespace
 
 std::uint32_t GeodesicGraph::vertex_near(const Vec3& p) const {
   // Snapped to the nearest *measured* point: the key point names one, and
@@ -132,26 +154,29 @@ std::uint32_t GeodesicGraph::vertex_near(const Vec3& p) const {
   return static_cast<std::uint32_t>(nearest_point(points, p));
 }
 
-GeodesicGraph geodesic_graph(std::span<const Vec3> points, const SmoothedGeodesicOptions& o, const std::string& method) {
-  check_graph_options(method, o);
-  check_smoothing_options(method, o);
+GeodesicGraph geodesic_graph(std::span<const Vec3> points, const GeodesicOptions& o, const GeodesicSmoothing& smoothing,
+                             const std::string& method) {
+  GeodesicOptions::table().check(o);
+  GeodesicSmoothing::table().check(smoothing);
   GeodesicGraph g;
   // A Morton-ordered copy: neighbours in space become neighbours in memory,
   // for the k-d tree queries and for the searches (performance.md: 3x at 1M).
   const auto order = morton_order(points);
   g.points.resize(points.size());
   for (std::size_t i = 0; i < order.size(); ++i) g.points[i] = points[order[i]];
-  if (o.smoothing_passes == 0) {
+  if (smoothing.smoothing_passes == 0) {
     g.graph = neighbourhood_graph(g.points, {o.neighbours, o.graph_radius}, method);
     return g;
   }
   // One kNN table for both the smoothing and the graph: the projection moves
   // points along the normal by about the noise, which barely changes who is
   // whose neighbour.
-  const int k_table = o.graph_radius > 0.0 ? o.smoothing_neighbours : std::max(o.neighbours, o.smoothing_neighbours);
+  const int k_table =
+      o.graph_radius > 0.0 ? smoothing.smoothing_neighbours : std::max(o.neighbours, smoothing.smoothing_neighbours);
   const KnnTable table = nearest_neighbours(g.points, k_table, method);
-  g.smoothed = project_onto_local_planes(g.points, table, std::min<std::size_t>(o.smoothing_neighbours, table.k),
-                                         o.smoothing_passes);
+  g.smoothed = project_onto_local_planes(g.points, table,
+                                         std::min<std::size_t>(smoothing.smoothing_neighbours, table.k),
+                                         smoothing.smoothing_passes);
   g.graph = o.graph_radius > 0.0
                 ? radius_graph(g.smoothed, o.graph_radius, method)
                 : symmetric_knn_graph(table, std::min<std::size_t>(o.neighbours, table.k), g.smoothed);
@@ -206,18 +231,6 @@ std::vector<Vec3> moving_average(std::span<const Vec3> polyline, int half_window
     out[i] = polyline[i] + sum / static_cast<double>(2 * w + 1);
   }
   return out;
-}
-
-GeodesicResult lw_geodesic_dijkstra(const Sample& leaf, const GeodesicOptions& options) {
-  return measure_leaf("lw.geodesic_dijkstra", Search::Dijkstra, leaf, unsmoothed(options));
-}
-
-GeodesicResult lw_geodesic_astar(const Sample& leaf, const GeodesicOptions& options) {
-  return measure_leaf("lw.geodesic_astar", Search::AStar, leaf, unsmoothed(options));
-}
-
-GeodesicResult lw_geodesic_dijkstra_smoothed(const Sample& leaf, const SmoothedGeodesicOptions& options) {
-  return measure_leaf("lw.geodesic_dijkstra_smoothed", Search::Dijkstra, leaf, options);
 }
 
 }  // namespace tb

@@ -180,10 +180,17 @@ TEST(LwBoundaryPolygon, ErrorsNameTheMethod) {
   o.min_strip_spacings = 0;
   EXPECT_EQ(message_of([&] { (void)lw_boundary_polygon(c, o); }),
             "lw.boundary_polygon: strip_width 1e-05 m gives 2e+07 strips over the leaf's 200 m (at most 1e+07)");
+  // Options outside their table's ranges, as a C++ caller may fill them in.
   o.strip_width = 0.0;
-  EXPECT_EQ(message_of([&] { (void)lw_boundary_polygon(c, o); }), "lw.boundary_polygon: strip_width must be > 0, got 0");
+  EXPECT_EQ(message_of([&] { (void)lw_boundary_polygon(c, o); }),
+            "option strip_width = 0 is outside its valid range [1e-05, 1]");
+  o.strip_width = 1000;
+  EXPECT_EQ(message_of([&] { (void)lw_boundary_polygon(c, o); }),
+            "option strip_width = 1000 is outside its valid range [1e-05, 1]");
   // A leaf shorter than one strip: one strip, the polygon start, its
   // extremes, end.
-  o.strip_width = 1000;
-  EXPECT_EQ(lw_boundary_polygon(c, o).strips, 1u);
+  PointCloud short_leaf;
+  short_leaf.points = {{0, 0, 0}, {0.2, 0.0005, 0}, {0.1, -0.0005, 0}};
+  o.strip_width = 1.0;
+  EXPECT_EQ(lw_boundary_polygon(short_leaf, o).strips, 1u);
 }

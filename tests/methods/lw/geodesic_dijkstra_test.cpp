@@ -1,79 +1,28 @@
-// lw.geodesic_dijkstra, lw.geodesic_astar and lw.geodesic_dijkstra_smoothed
-// (eggplant-lw 2.2; the smoothing ours): exact cases on lattice leaves, the
-// bounds on sampled leaves, A* against Dijkstra, degenerate input, options,
-// registration, and the smoothing building blocks. The noise zigzag and the
-// choice of k are in geodesic_zigzag_test.cpp.
+// lw.geodesic_dijkstra (eggplant-lw 2.2): exact cases on lattice leaves
+// (checked for lw.geodesic_astar alike), the bounds on sampled leaves,
+// degenerate input, fragments, the options and catalogue entries of the
+// three geodesic methods. A* against Dijkstra is in geodesic_astar_test.cpp,
+// the noise zigzag and the choice of k in geodesic_sweep_test.cpp, the
+// smoothing's building blocks in tests/methods/common/geodesic_paths_test.cpp.
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <cmath>
-#include <numbers>
 
 #include "core/error.hpp"
 #include "core/random.hpp"
-#include "methods/lw/geodesic.hpp"
+#include "methods/lw/geodesic_astar.hpp"
+#include "methods/lw/geodesic_dijkstra.hpp"
+#include "methods/lw/geodesic_dijkstra_smoothed.hpp"
+#include "methods/lw/geodesic_leaves.hpp"
 #include "support/errors.hpp"
+#include "support/ring_leaves.hpp"
 #include "synthetic/analytic_leaf.hpp"
 
 using namespace tb;
+using tb::test::lattice_leaf;
 using tb::test::message_of;
-
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-Eigen::Matrix3d tilt(double inclination_deg, double azimuth_deg) {
-  return (Eigen::AngleAxisd(azimuth_deg * kPi / 180, Vec3::UnitZ()) *
-          Eigen::AngleAxisd(inclination_deg * kPi / 180, Vec3::UnitY()))
-      .toRotationMatrix();
-}
-
-// An elliptic leaf sampled on a square lattice of spacing h in its (midrib,
-// lateral) coordinates, a and b multiples of h so the four key points are
-// lattice points; flat, or bent developably onto an arc of radius R; then
-// turned and moved. The midrib and the widest cross-section are lattice
-// rows, so the shortest graph path between the key points runs along them.
-Sample lattice_leaf(double a, double b, double h, double R, const Eigen::Matrix3d& rot, const Vec3& shift) {
-  const auto surface = [&](double s, double t) {
-    const Vec3 p = std::isinf(R) ? Vec3(s, t, 0) : Vec3(R * std::sin(s / R), t, R * (1 - std::cos(s / R)));
-    return Vec3(rot * p + shift);
-  };
-  Sample leaf;
-  leaf.id = "lattice";
-  const int na = static_cast<int>(std::lround(a / h)), nb = static_cast<int>(std::lround(b / h));
-  for (int i = -na; i <= na; ++i)
-    for (int j = -nb; j <= nb; ++j) {
-      const double s = i * h, t = j * h;
-      if ((s * s) / (a * a) + (t * t) / (b * b) <= 1.0 + 1e-12) leaf.cloud.points.push_back(surface(s, t));
-    }
-  leaf.key_points.base = surface(-a, 0);
-  leaf.key_points.tip = surface(a, 0);
-  leaf.key_points.width_left = surface(0, -b);
-  leaf.key_points.width_right = surface(0, b);
-  return leaf;
-}
-
-// make_ellipse_leaf with its four key points added to the cloud, so that
-// snapping moves no key point: then a path can only be longer than the
-// straight distance between the ends.
-Sample sampled_leaf(double a, double b, double R, double points_per_mm2, double noise_sd, std::uint64_t seed) {
-  EllipseLeafSpec spec;
-  spec.semi_length = a;
-  spec.semi_width = b;
-  spec.bend_radius = R;
-  spec.inclination_deg = 35;
-  spec.azimuth_deg = 70;
-  spec.centre = {0.1, -0.2, 0.4};
-  spec.noise_sd = noise_sd;
-  spec.points = static_cast<std::size_t>(kPi * a * b * 1e6 * points_per_mm2);
-  spec.seed = seed;
-  Sample s = make_ellipse_leaf(spec, "sampled");
-  for (const auto& k : {s.key_points.base, s.key_points.tip, s.key_points.width_left, s.key_points.width_right})
-    s.cloud.points.push_back(*k);
-  return s;
-}
-
-}  // namespace
+using tb::test::sampled_leaf;
+using tb::test::tilt;
 
 TEST(GeodesicDijkstra, FlatLatticeLeafGivesExactAxesInAnyPose) {
   const double a = 0.06, b = 0.03, h = 0.0005;
@@ -166,39 +115,6 @@ TEST(GeodesicDijkstra, ScatteredBentLeafFollowsTheArc) {
   }
 }
 
-TEST(GeodesicAstar, ReturnsDijkstrasLengthAndPathWithFewerExpansions) {
-  // Euclidean heuristic on Euclidean edge weights: admissible and consistent,
-  // so the same path, summed in the same order: equal to the last bit.
-  // (eggplant-lw 2.2 reports different R² for A* and Dijkstra; with this
-  // heuristic that cannot come from the search.)
-  Rng rng(8);
-  for (int i = 0; i < 12; ++i) {
-    EllipseLeafSpec spec;
-    spec.semi_length = rng.uniform(0.04, 0.10);
-    spec.semi_width = spec.semi_length / rng.uniform(1.3, 2.5);
-    if (i % 2) spec.bend_radius = spec.semi_length / rng.uniform(0.2, 1.2);
-    spec.inclination_deg = rng.uniform(0, 80);
-    spec.azimuth_deg = rng.uniform(0, 360);
-    spec.noise_sd = (i % 3) * 0.0005;
-    spec.points = 6000;
-    spec.seed = 40 + i;
-    const Sample leaf = make_ellipse_leaf(spec, "astar");
-    for (bool sample_keys : {true, false}) {
-      GeodesicOptions o;
-      o.use_sample_key_points = sample_keys;
-      const auto d = lw_geodesic_dijkstra(leaf, o);
-      const auto s = lw_geodesic_astar(leaf, o);
-      EXPECT_EQ(s.leaf_length, d.leaf_length) << i;
-      EXPECT_EQ(s.leaf_width, d.leaf_width) << i;
-      EXPECT_EQ(s.length_path.points, d.length_path.points) << i;
-      EXPECT_LE(s.length_path.expanded, d.length_path.expanded) << i;
-      EXPECT_LE(s.width_path.expanded, d.width_path.expanded) << i;
-      // Tip to tip, Dijkstra sweeps most of the leaf; A* a band around the path.
-      EXPECT_LT(s.length_path.expanded, d.length_path.expanded * 3 / 4) << i;
-    }
-  }
-}
-
 TEST(GeodesicDijkstra, DegenerateLeavesGiveClearErrors) {
   Sample two;
   two.cloud.points = {{0, 0, 0}, {0.01, 0, 0}};
@@ -271,23 +187,23 @@ TEST(GeodesicDijkstra, OptionsOutOfRangeAreRefused) {
   GeodesicOptions o;
   o.neighbours = 100;
   EXPECT_EQ(message_of([&] { (void)lw_geodesic_astar(leaf, o); }),
-            "lw.geodesic_astar: neighbours must be in [2, 64], got 100");
+            "option neighbours = 100 is outside its valid range [2, 64]");
   o = {};
   o.graph_radius = -0.001;
   EXPECT_EQ(message_of([&] { (void)lw_geodesic_dijkstra(leaf, o); }),
-            "lw.geodesic_dijkstra: graph_radius must be in [0, 1] m, got -0.001");
+            "option graph_radius = -0.001 is outside its valid range [0, 1]");
   o = {};
   o.fragment_share = 0.6;
   EXPECT_EQ(message_of([&] { (void)lw_geodesic_dijkstra(leaf, o); }),
-            "lw.geodesic_dijkstra: fragment_share must be in [0, 0.5], got 0.6");
+            "option fragment_share = 0.6 is outside its valid range [0, 0.5]");
   SmoothedGeodesicOptions so;
   so.path_smoothing_vertices = 51;
   EXPECT_EQ(message_of([&] { (void)lw_geodesic_dijkstra_smoothed(leaf, so); }),
-            "lw.geodesic_dijkstra_smoothed: path_smoothing_vertices must be in [0, 50], got 51");
+            "option path_smoothing_vertices = 51 is outside its valid range [0, 50]");
   so = {};
   so.smoothing_neighbours = 2;
   EXPECT_EQ(message_of([&] { (void)lw_geodesic_dijkstra_smoothed(leaf, so); }),
-            "lw.geodesic_dijkstra_smoothed: smoothing_neighbours must be in [3, 100], got 2");
+            "option smoothing_neighbours = 2 is outside its valid range [3, 100]");
 
   const auto& reg = builtin_methods();
   const auto refused = [&](const char* id, const char* key, const char* value) {
@@ -334,78 +250,4 @@ TEST(GeodesicDijkstra, RegisteredMethodsMeasureSamplesAndSayHow) {
   MethodCall radius;
   radius.settings["graph_radius"] = "0.004";
   EXPECT_EQ(reg.get("lw.geodesic_astar").measure(leaf, radius).notes[1], "graph: radius 4 mm");
-}
-
-TEST(GeodesicSmoothed, WithoutSmoothingItIsDijkstra) {
-  const Sample leaf = sampled_leaf(0.05, 0.03, 0.1, 2.0, 0.0005, 9);
-  SmoothedGeodesicOptions o;
-  o.path_smoothing_vertices = 0;
-  o.smoothing_passes = 0;
-  const auto s = lw_geodesic_dijkstra_smoothed(leaf, o);
-  const auto d = lw_geodesic_dijkstra(leaf);
-  EXPECT_EQ(s.leaf_length, d.leaf_length);
-  EXPECT_EQ(s.leaf_width, d.leaf_width);
-}
-
-TEST(GeodesicSmoothed, MovingAverageKeepsEndsAndLinesAndFlattensZigzags) {
-  std::vector<Vec3> line, zigzag;
-  for (int i = 0; i <= 40; ++i) {
-    line.push_back(Vec3(0.001 * i, 0.0005 * i, -0.002 * i));
-    zigzag.push_back(Vec3(0.001 * i, 0, i % 2 ? 0.0005 : 0.0));
-  }
-  const auto l = moving_average(line, 4);
-  for (std::size_t i = 0; i < line.size(); ++i) EXPECT_NEAR((l[i] - line[i]).norm(), 0.0, 1e-15);
-  const auto z = moving_average(zigzag, 4);
-  EXPECT_EQ(z.front(), zigzag.front());
-  EXPECT_EQ(z.back(), zigzag.back());
-  const auto length = [](const std::vector<Vec3>& p) {
-    double s = 0;
-    for (std::size_t i = 1; i < p.size(); ++i) s += (p[i] - p[i - 1]).norm();
-    return s;
-  };
-  EXPECT_GT(length(zigzag), 0.040 * 1.1);
-  EXPECT_LT(length(z), 0.040 * 1.01);
-  EXPECT_EQ(moving_average(zigzag, 0), zigzag);
-  EXPECT_TRUE(moving_average(std::vector<Vec3>{}, 3).empty());
-  EXPECT_EQ(moving_average(std::vector<Vec3>(2, Vec3::Ones()), 3).size(), 2u);
-}
-
-TEST(GeodesicSmoothed, LocalPlaneProjectionRemovesNormalNoiseOnly) {
-  Rng rng(5);
-  std::vector<Vec3> plane, noisy;
-  const Eigen::Matrix3d rot = tilt(50, 10);
-  const double sd = 0.0005;
-  for (int i = 0; i < 20000; ++i) {
-    const Vec3 p(rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), 0);  // 2 points/mm²
-    plane.push_back(rot * p);
-    noisy.push_back(rot * (p + Vec3(0, 0, rng.normal(0, sd))));
-  }
-  const Vec3 n = rot * Vec3::UnitZ();
-  const auto rms_height = [&](const std::vector<Vec3>& pts) {
-    double s = 0;
-    for (const auto& p : pts) s += std::pow(p.dot(n), 2);
-    return std::sqrt(s / pts.size());
-  };
-  const auto table = nearest_neighbours(noisy, 24, "test");
-  const auto smoothed = project_onto_local_planes(noisy, table, 24);
-  EXPECT_NEAR(rms_height(noisy), sd, 0.05 * sd);
-  EXPECT_LT(rms_height(smoothed), 0.3 * sd);
-  // Points move along their fitted normal, which the noise tilts (by ~0.1
-  // rad here): in the plane by a fraction of the noise, 0.15 sd rms here.
-  // (At noise near the neighbourhood's size that tilt shrinks the leaf:
-  // GeodesicZigzag's cloud-only column at 2-3 mm.)
-  double lateral = 0;
-  for (std::size_t i = 0; i < noisy.size(); ++i) {
-    const Vec3 d = smoothed[i] - noisy[i];
-    lateral += (d - d.dot(n) * n).squaredNorm();
-  }
-  EXPECT_LT(std::sqrt(lateral / noisy.size()), 0.25 * sd);
-  // A plane stays where it is.
-  const auto flat = project_onto_local_planes(plane, nearest_neighbours(plane, 24, "test"), 24, 3);
-  for (std::size_t i = 0; i < plane.size(); ++i) ASSERT_NEAR((flat[i] - plane[i]).norm(), 0.0, 1e-10);
-  // Collinear neighbourhoods span no plane: left alone.
-  std::vector<Vec3> line;
-  for (int i = 0; i < 30; ++i) line.push_back(Vec3(0.001 * i, 0, 0));
-  const auto l = project_onto_local_planes(line, nearest_neighbours(line, 5, "test"), 5);
-  EXPECT_EQ(l, line);
 }

@@ -1,8 +1,10 @@
-// Point samples of synthetic leaves for the lw.* method tests: points
-// uniform by area on a parametric leaf's blade mesh (synthetic/leaf_blade),
-// with optional Gaussian noise along each face's normal, carrying the
-// model's key points and truth. The mesh lies within 1e-4 relative of the
-// true surface (leaf_blade.hpp), far below the methods' sampling errors.
+// Point samples of synthetic leaves for the length and width method tests:
+// points uniform by area on a parametric leaf's blade mesh
+// (synthetic/leaf_blade), with optional Gaussian noise along each face's
+// normal, carrying the model's key points and truth (the mesh lies within
+// 1e-4 relative of the true surface, leaf_blade.hpp, far below the methods'
+// sampling errors); and the analytic ellipse the plane-family tests start
+// from.
 #pragma once
 
 #include <algorithm>
@@ -11,6 +13,7 @@
 
 #include "core/random.hpp"
 #include "core/sample.hpp"
+#include "synthetic/analytic_leaf.hpp"
 #include "synthetic/leaf_blade.hpp"
 
 namespace tb::test {
@@ -44,6 +47,23 @@ inline Sample sample_leaf_model(const LeafModel& model, std::size_t points, doub
     s.cloud.points.push_back(p);
   }
   return s;
+}
+
+// An ellipse leaf (semi-axes a, b; bent onto radius R, infinity: flat)
+// centred at (0.3, -1.2, 0.8), with the sample's exact key points.
+inline Sample ellipse_leaf(double a, double b, double R, double inclination, double azimuth, std::size_t points = 4000,
+                           double noise = 0.0, std::uint64_t seed = 1) {
+  EllipseLeafSpec e;
+  e.semi_length = a;
+  e.semi_width = b;
+  e.bend_radius = R;
+  e.inclination_deg = inclination;
+  e.azimuth_deg = azimuth;
+  e.centre = {0.3, -1.2, 0.8};
+  e.points = points;
+  e.noise_sd = noise;
+  e.seed = seed;
+  return make_ellipse_leaf(e, "ellipse");
 }
 
 }  // namespace tb::test

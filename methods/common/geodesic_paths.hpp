@@ -1,7 +1,8 @@
-// lw.geodesic_dijkstra, lw.geodesic_astar (eggplant-lw 2.2) and our
-// lw.geodesic_dijkstra_smoothed: leaf length and width as the shortest path
-// over the leaf points between the length key points (p_lstart, p_lend) and
-// between the width key points (p_wstart, p_wend).
+// Shortest paths over the leaf points between the length key points
+// (p_lstart, p_lend) and between the width key points (p_wstart, p_wend):
+// the computation behind lw.geodesic_dijkstra, lw.geodesic_astar
+// (eggplant-lw 2.2) and our lw.geodesic_dijkstra_smoothed, with the options
+// they share, declared once here.
 //
 // The paper: "the starting point and the end point of the measurement must be
 // provided to find the line connecting two points according to the shortest
@@ -10,7 +11,7 @@
 // (methods/common/key_points.hpp); "the points obtained by A*, Dijkstra
 // method are all on the original point cloud". It does not say how the points
 // are joined: ours is the symmetrised kNN graph, k = 8, or a radius graph
-// (methods/common/graph.hpp; k justified by tests/methods/geodesic_zigzag_test.cpp,
+// (methods/common/graph.hpp; k justified by tests/methods/lw/geodesic_sweep_test.cpp,
 // GeodesicSensitivity). Key points that are not leaf points (sample truth
 // lies on the true surface) are snapped to the nearest point.
 //
@@ -19,8 +20,8 @@
 // leaf bent along its midrib it follows the arc (the leaf_length truth), not
 // the chord. Two biases, both properties of the method (performance.md; the
 // paper notes "fluctuations between adjacent point p_i and p_i+1"), measured
-// in tests/methods/geodesic_zigzag_test.cpp (GeodesicZigzag) and reported, not
-// hidden:
+// in tests/methods/lw/geodesic_sweep_test.cpp (GeodesicZigzag) and reported,
+// not hidden:
 //   - graph stretch: a kNN graph over scattered points has no straight
 //     paths; with k = 8 its shortest paths are about 4 % longer than the
 //     geodesic at every density (the kNN graph is scale-free: density does
@@ -33,25 +34,18 @@
 // lies a little inside the true tip, which shortens every length method by
 // a few tenths of a per cent.
 //
-// lw.geodesic_dijkstra_smoothed (ours, never a silent change to the paper's
-// method) replaces every vertex of the Dijkstra path by the mean of its 9
-// path neighbours (path_smoothing_vertices = 4), which removes both biases:
-// within ±1.3 % of the truth from 0 to 3 mm of noise. It can also project
-// the cloud onto local planes first (smoothing_passes; off by default):
-// that removes the noise zigzag but not the graph stretch, and from 2 mm of
-// noise at 1 point/mm² its tilted plane fits shrink the leaf (GeodesicZigzag
-// prints all four). The moving average would also flatten real surface
-// waves shorter than its window (about 9 point spacings).
+// The smoothing (ours, lw.geodesic_dijkstra_smoothed only, never a silent
+// change to the paper's methods) replaces every vertex of the path by the
+// mean of its path neighbours, and can project the cloud onto local planes
+// first (GeodesicSmoothing below; lw/geodesic_dijkstra_smoothed.hpp says
+// what each does to the biases).
 //
-// Cost: Morton-ordering a copy of the points, one kNN query per point,
+// Complexity: Morton-ordering a copy of the points, one kNN query per point,
 // O(n log n); each search a binary-heap Dijkstra or A* that stops at the
-// goal, O((V + E) log V). (eggplant-lw 2.2 quotes Dijkstra as O(n²).)
-// Measured (tests/bench/geodesic_bench.cpp, 2 vCPUs): the whole method 17 ms
-// at 10k points, 0.21 s at 100k, 3.1 s at 1M, the graph build 1.3-1.6x a
-// Morton-ordered plain nanoflann kNN of the same k and faster than one in
-// random order. Tip to tip, Dijkstra expands nearly every vertex; A*
-// expands 40-80 % of them (fewer on clean leaves) but costs more per vertex,
-// so on noisy clouds it is no faster.
+// goal, O((V + E) log V). (eggplant-lw 2.2 quotes Dijkstra as O(n²).) Tip
+// to tip, Dijkstra expands nearly every vertex; A* a band around the path
+// (GeodesicAstar.ReturnsDijkstrasLengthAndPathWithFewerExpansions: under
+// three quarters of Dijkstra's).
 //
 // Preconditions: at least 3 points, not all coincident, not collinear (the
 // PCA frame of the automatic key points needs a plane); the key points of
@@ -72,44 +66,32 @@
 
 namespace tb {
 
-// Options of lw.geodesic_dijkstra and lw.geodesic_astar.
-struct GeodesicOptions {
-  // k of the symmetrised kNN graph, 2-64; ours (the paper names no graph):
-  // 8 is the largest k that never jumped the gap of a leaf folded back on
-  // itself 4 point spacings apart (2 mm at 4 points/mm²; 10 does), while 3
-  // and fewer disconnect leaves and 4 stretches paths by 16 %
-  // (GeodesicSensitivity).
-  int neighbours = 8;
-  // m, 0-1; > 0 replaces the kNN graph by the radius graph; ours.
-  double graph_radius = 0.0;
-  // 0-0.5; ours: when the points outside the graph's largest component are
-  // at most this share of all points, they are taken for fragments (stray
-  // clusters of a segmentation) and the key points are snapped into the
-  // largest component; above it, key points in different components are an
-  // error. 0.05: a real soybean leaf of ../shared/data/real carries 1 % in two
-  // clusters 5-6 mm off the blade, on which the automatic length end landed,
-  // while a leaf split into large parts should fail loudly, not be measured
-  // in part.
+// The graph and key-point options of every geodesic method (ours: the paper
+// names no graph). The table says why each default.
+struct GeodesicOptions : KeyPointOptions {
+  int neighbours = 8;            // k of the symmetrised kNN graph
+  double graph_radius = 0.0;     // m; > 0 replaces the kNN graph by the radius graph
+  // When the points outside the graph's largest component are at most this
+  // share of all points, they are taken for fragments (stray clusters of a
+  // segmentation) and the key points are snapped into the largest
+  // component; above it, key points in different components are an error.
   double fragment_share = 0.05;
-  // Key points from the sample when it has them, else eggplant-lw 2.2's
-  // automatic rule (methods/common/key_points.hpp).
-  bool use_sample_key_points = true;
+  [[nodiscard]] static const OptionTable<GeodesicOptions>& table();
 };
 
-// Options of lw.geodesic_dijkstra_smoothed (ours): the graph options above,
-// the cloud smoothing before the search and the path smoothing after it.
-struct SmoothedGeodesicOptions : GeodesicOptions {
-  // Half-window of the moving average over the path's vertices, 0-50 (0:
-  // none); ours: 4 leaves ±1.3 % over 0-3 mm noise at 1-4 points/mm²; 2
-  // leaves up to 2.5 % too long, 8 up to 1.9 % too short.
-  int path_smoothing_vertices = 4;
-  // Cloud projection passes before the graph is built, 0-10 (0: none); ours:
-  // off, since the path smoothing alone is more robust (see above).
-  int smoothing_passes = 0;
-  // Neighbours (besides the point) of each local plane fit, 3-100; ours: 24
-  // averages 0.5 mm noise down to about 0.1 mm at 1-4 points/mm².
-  int smoothing_neighbours = 24;
+// The smoothing around the search (ours): lw.geodesic_dijkstra_smoothed's
+// own options. The paper's methods search with none().
+struct GeodesicSmoothing {
+  int path_smoothing_vertices = 4;  // half-window of the moving average over the path's vertices; 0: none
+  int smoothing_passes = 0;         // cloud projection passes before the graph is built; 0: none
+  int smoothing_neighbours = 24;    // neighbours (besides the point) of each local plane fit
+  [[nodiscard]] static const OptionTable<GeodesicSmoothing>& table();
+  // No smoothing at all: the paper's methods.
+  [[nodiscard]] static GeodesicSmoothing none() { return {.path_smoothing_vertices = 0, .smoothing_passes = 0}; }
 };
+
+// Which search finds the path.
+enum class GeodesicSearch { Dijkstra, AStar };
 
 // One shortest path of a geodesic method.
 struct GeodesicPath {
@@ -130,10 +112,17 @@ struct GeodesicResult {
   bool moved_off_fragment = false;
 };
 
-[[nodiscard]] GeodesicResult lw_geodesic_dijkstra(const Sample& leaf, const GeodesicOptions& options = {});
-[[nodiscard]] GeodesicResult lw_geodesic_astar(const Sample& leaf, const GeodesicOptions& options = {});
-[[nodiscard]] GeodesicResult lw_geodesic_dijkstra_smoothed(const Sample& leaf,
-                                                           const SmoothedGeodesicOptions& options = {});
+// Both paths of a leaf. Precondition: `options` and `smoothing` within
+// their tables' ranges (the methods check them first). Throws tb::Error
+// naming `method` on a degenerate leaf or key points the graph does not
+// connect.
+[[nodiscard]] GeodesicResult geodesic_leaf_paths(const Sample& leaf, GeodesicSearch search,
+                                                 const GeodesicOptions& options, const GeodesicSmoothing& smoothing,
+                                                 const std::string& method);
+
+// What the three methods report: the traits, the key points' and the
+// graph's notes, the graph's size and the searches' work as details.
+[[nodiscard]] Measurement geodesic_measurement(const GeodesicResult& result, const GeodesicOptions& options);
 
 // The graph a geodesic method searches, built once per leaf (the benchmarks
 // time it apart from the searches): the points in Morton order, their
@@ -151,11 +140,12 @@ struct GeodesicGraph {
   [[nodiscard]] std::uint32_t vertex_near(const Vec3& p) const;
 };
 
-// Throws tb::Error naming `method` on options out of range. The graph
-// options of `options` apply; its cloud smoothing too (smoothing_passes > 0);
-// its path smoothing is the search's business.
-[[nodiscard]] GeodesicGraph geodesic_graph(std::span<const Vec3> points, const SmoothedGeodesicOptions& options,
-                                           const std::string& method);
+// The graph options of `options` apply; the cloud smoothing of `smoothing`
+// too (smoothing_passes > 0); its path smoothing is the search's business.
+// Throws tb::Error on options out of range (their tables' messages), or
+// naming `method` on too many points.
+[[nodiscard]] GeodesicGraph geodesic_graph(std::span<const Vec3> points, const GeodesicOptions& options,
+                                           const GeodesicSmoothing& smoothing, const std::string& method);
 
 // Ours: every point projected onto the least-squares plane of itself and its
 // first `k` neighbours in `table` (a first-order moving least squares
@@ -169,7 +159,5 @@ struct GeodesicGraph {
 // up to `half_window` vertices on each side (the window shrinks
 // symmetrically near the ends, which stay fixed).
 [[nodiscard]] std::vector<Vec3> moving_average(std::span<const Vec3> polyline, int half_window);
-
-void register_lw_geodesic_methods(MethodCatalogue& registry);
 
 }  // namespace tb

@@ -68,5 +68,8 @@ TEST(LwChord, AutomaticKeyPointsAreTheBoxExtremes) {
 TEST(LwChord, CoincidentKeyPointsAreRefused) {
   Sample s = make_ellipse_leaf({}, "x");
   s.key_points.width_right = s.key_points.width_left;
-  EXPECT_EQ(message_of([&] { (void)lw_chord(s); }), "lw.chord: width: the two key points coincide");
+  EXPECT_EQ(message_of([&] { (void)lw_chord(s); }), "width: the two key points coincide");
+  // A run names the method (with_owner).
+  EXPECT_EQ(with_owner("lw.chord", message_of([&] { (void)builtin_methods().get("lw.chord").measure(s, {}); })),
+            "lw.chord: width: the two key points coincide");
 }

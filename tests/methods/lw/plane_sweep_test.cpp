@@ -1,28 +1,36 @@
-// Sweeps of the plane-family length and width methods (lw.cross_section,
-// lw.cutting_plane, lw.chord, lw.boundary_polygon) over seeded random
-// synthetic leaves with exact truth: analytic ellipses, flat and bent,
-// noise-free and with 0.5 mm noise; parametric eggplant, Maranta and
-// Dieffenbachia leaves (synthetic/leaf_crops). Each test prints its error
-// table (min / mean / max, %) and asserts tolerances derived in its comment.
+// The plane-family length and width methods (lw.cross_section,
+// lw.cutting_plane, lw.chord, lw.boundary_polygon) side by side: sweeps over
+// seeded random synthetic leaves with exact truth (analytic ellipses, flat
+// and bent, noise-free and with 0.5 mm noise; parametric eggplant, Maranta
+// and Dieffenbachia leaves, synthetic/leaf_crops), each printing its error
+// table (min / mean / max, %) and asserting tolerances derived in its
+// comment; then what the four share: the errors on degenerate leaves, the
+// options' ranges, and their catalogue entries.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
+#include <functional>
 #include <map>
+#include <numbers>
 #include <string>
+#include <vector>
 
+#include "core/error.hpp"
 #include "core/random.hpp"
 #include "methods/lw/boundary_polygon.hpp"
 #include "methods/lw/chord.hpp"
 #include "methods/lw/cross_section.hpp"
 #include "methods/lw/cutting_plane.hpp"
-#include "methods/lw_leaves.hpp"
+#include "support/errors.hpp"
+#include "support/leaf_samples.hpp"
 #include "synthetic/analytic_leaf.hpp"
 #include "synthetic/leaf_crops.hpp"
 
 using namespace tb;
+using tb::test::ellipse_leaf;
+using tb::test::message_of;
 
 namespace {
 
@@ -224,4 +232,121 @@ TEST(LwPlaneSweep, CropLeaves) {
     print(std::string(crop_name(crop)) + ", noise-free, 1 point/mm^2", clean);
     print(std::string(crop_name(crop)) + ", 0.5 mm noise, 1 point/mm^2", noisy);
   }
+}
+
+TEST(LwPlane, DegenerateLeavesGiveClearErrors) {
+  const auto with = [](std::vector<Vec3> pts) {
+    Sample s;
+    s.cloud.points = std::move(pts);
+    return s;
+  };
+  const Sample two = with({{0, 0, 0}, {1, 0, 0}});
+  const Sample same = with(std::vector<Vec3>(50, Vec3(0.1, 0.2, 0.3)));
+  std::vector<Vec3> line;
+  for (int i = 0; i < 20; ++i) line.push_back(Vec3(1, 2, 3) * (0.01 * i));
+  const Sample collinear = with(line);
+  const std::vector<std::pair<std::string, std::function<void(const Sample&)>>> methods = {
+      {"lw.cross_section", [](const Sample& s) { (void)lw_cross_section(s); }},
+      {"lw.cutting_plane", [](const Sample& s) { (void)lw_cutting_plane(s); }},
+      {"lw.boundary_polygon", [](const Sample& s) { (void)lw_boundary_polygon(s.cloud); }},
+      {"lw.chord", [](const Sample& s) { (void)lw_chord(s); }},
+  };
+  for (const auto& [id, f] : methods) {
+    EXPECT_EQ(message_of([&] { f(two); }), id + ": need at least 3 points, got 2");
+    EXPECT_EQ(message_of([&] { f(Sample{}); }), id + ": need at least 3 points, got 0");
+    EXPECT_EQ(message_of([&] { f(same); }), id + ": all 50 points coincide");
+    EXPECT_EQ(message_of([&] { f(collinear); }).rfind(id + ": the 20 points are collinear", 0), 0u) << id;
+    // Through the registry the same errors reach the harness.
+    EXPECT_EQ(message_of([&] { (void)builtin_methods().get(id).measure(two, {}); }),
+              id + ": need at least 3 points, got 2");
+  }
+  // Sample key points that coincide, or lie off the leaf.
+  Sample s = ellipse_leaf(0.06, 0.03, INFINITY, 0, 0);
+  s.key_points.tip = s.key_points.base;
+  // The method's own words; a run puts the id in front (with_owner).
+  const auto in_a_run = [](const std::string& id, const Sample& leaf) {
+    return with_owner(id, message_of([&] { (void)builtin_methods().get(id).measure(leaf, {}); }));
+  };
+  EXPECT_EQ(message_of([&] { (void)lw_cross_section(s); }), "length: the two key points coincide");
+  EXPECT_EQ(message_of([&] { (void)lw_cutting_plane(s); }), "length: the two key points coincide");
+  EXPECT_EQ(message_of([&] { (void)lw_chord(s); }), "length: the two key points coincide");
+  for (const char* id : {"lw.cross_section", "lw.cutting_plane", "lw.chord"})
+    EXPECT_EQ(in_a_run(id, s), std::string(id) + ": length: the two key points coincide");
+  Sample off = ellipse_leaf(0.06, 0.03, INFINITY, 0, 0);
+  *off.key_points.width_left += Vec3(0.5, 0, 0);
+  *off.key_points.width_right += Vec3(0.5, 0, 0);
+  EXPECT_EQ(message_of([&] { (void)lw_cross_section(off); }).rfind("lw.cross_section: width: no leaf point within", 0),
+            0u);
+  // A chord along the leaf normal: no plane holds both it and w.
+  Sample up = ellipse_leaf(0.06, 0.03, INFINITY, 0, 0);
+  up.key_points.tip = *up.key_points.base + Vec3(0, 0, 0.05);
+  EXPECT_EQ(message_of([&] { (void)lw_cross_section(up); }),
+            "length: the key points' chord is along the leaf normal w, the plane is undefined");
+  EXPECT_EQ(in_a_run("lw.cross_section", up),
+            "lw.cross_section: length: the key points' chord is along the leaf normal w, the plane is undefined");
+}
+
+TEST(LwPlane, OptionsOutOfRangeAreRefused) {
+  const auto& reg = builtin_methods();
+  const Sample s = ellipse_leaf(0.06, 0.03, INFINITY, 0, 0);
+  const auto err = [&](const std::string& id, const std::string& key, const std::string& value) {
+    MethodCall c;
+    c.settings[key] = value;
+    // The harness names the method (with_owner), as a run shows it.
+    return with_owner(id, message_of([&] { (void)reg.get(id).measure(s, c); }));
+  };
+  EXPECT_EQ(err("lw.cross_section", "slab_spacings", "0"),
+            "lw.cross_section: option slab_spacings = 0 is outside its valid range [0.1, 20]");
+  EXPECT_EQ(err("lw.cross_section", "slab_half_width", "-0.001"),
+            "lw.cross_section: option slab_half_width = -0.001 is outside its valid range [0, 1]");
+  EXPECT_EQ(err("lw.cutting_plane", "bin_width", "2"),
+            "lw.cutting_plane: option bin_width = 2 is outside its valid range [0, 1]");
+  EXPECT_EQ(err("lw.cutting_plane", "max_offset_angle_deg", "91"),
+            "lw.cutting_plane: option max_offset_angle_deg = 91 is outside its valid range [0, 90]");
+  EXPECT_EQ(err("lw.boundary_polygon", "strip_width", "0"),
+            "lw.boundary_polygon: option strip_width = 0 is outside its valid range [1e-05, 1]");
+  EXPECT_EQ(err("lw.chord", "use_sample_key_points", "maybe"),
+            "lw.chord: option use_sample_key_points expects true or false, got 'maybe'");
+  EXPECT_EQ(err("lw.chord", "slab_spacings", "1"),
+            "lw.chord: unknown option 'slab_spacings' (known: use_sample_key_points)");
+  EXPECT_EQ(err("lw.boundary_polygon", "use_sample_key_points", "true"),
+            "lw.boundary_polygon: unknown option 'use_sample_key_points' (known: strip_width, min_strip_spacings)");
+  // In range, the options take effect.
+  MethodCall fixed;
+  fixed.settings = {{"slab_half_width", "0.002"}, {"bin_width", "0.005"}, {"project_to_plane", "false"}};
+  EXPECT_NEAR(reg.get("lw.cross_section").measure(s, fixed).values.at(Trait::LeafLength), 0.12, 0.002);
+}
+
+TEST(LwPlane, FourMethodsRegisteredWithCitationsTraitsAndNotes) {
+  const auto& reg = builtin_methods();
+  const Sample s = ellipse_leaf(0.06, 0.03, 0.15, 20, 30);
+  struct Expect {
+    const char* id;
+    const char* paper;
+    std::vector<Trait> traits;
+  };
+  for (const auto& e : {Expect{"lw.cross_section", "eggplant-lw", {Trait::LeafLength, Trait::LeafWidth}},
+                        Expect{"lw.cutting_plane", "eggplant-lw", {Trait::LeafLength, Trait::LeafWidth}},
+                        Expect{"lw.boundary_polygon", "corn-tof", {Trait::LeafLength, Trait::LeafArea}},
+                        Expect{"lw.chord", "eggplant-lw", {Trait::LeafLength, Trait::LeafWidth}}}) {
+    const Method* m = reg.find(e.id);
+    ASSERT_NE(m, nullptr) << e.id;
+    EXPECT_EQ(m->citation.paper, e.paper);
+    EXPECT_FALSE(m->citation.section.empty());
+    EXPECT_EQ(m->traits, e.traits);
+    EXPECT_TRUE(m->deterministic);
+    const auto out = m->measure(s, {});
+    for (Trait t : e.traits) EXPECT_GT(out.values.at(t), 0.0) << e.id;
+    if (std::string(e.id) != "lw.boundary_polygon") {
+      ASSERT_FALSE(out.notes.empty()) << e.id;
+      EXPECT_EQ(out.notes[0], "key points: from the sample") << e.id;
+      MethodCall automatic;
+      automatic.settings["use_sample_key_points"] = "false";
+      EXPECT_EQ(m->measure(s, automatic).notes[0], "key points: automatic (PCA box extremes, eggplant-lw 2.2)");
+    }
+    // Same sample, same numbers.
+    EXPECT_EQ(m->measure(s, {}).values, out.values);
+  }
+  EXPECT_EQ(reg.get("lw.cross_section").citation.text(), "eggplant-lw 2.2, Fig. 5a");
+  EXPECT_EQ(reg.get("lw.boundary_polygon").citation.text(), "corn-tof 2.4.2, Alg. 4");
 }

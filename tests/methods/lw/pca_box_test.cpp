@@ -1,51 +1,23 @@
-// lw.pca_box and angle.pca_normal (mvs-ornamentals II-G-2): exact cases
-// first, then degenerate input, then a seeded sweep over analytic leaves.
+// lw.pca_box (mvs-ornamentals II-G-2): exact cases first, then degenerate
+// input, then seeded sweeps over analytic leaves, which check
+// angle.pca_normal on the same leaves (its exact cases are in
+// tests/methods/angle/pca_normal_test.cpp).
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <cmath>
-#include <numbers>
 
 #include "core/error.hpp"
-#include "support/errors.hpp"
 #include "core/random.hpp"
 #include "methods/angle/pca_normal.hpp"
 #include "methods/lw/pca_box.hpp"
+#include "support/errors.hpp"
+#include "support/ring_leaves.hpp"
 #include "synthetic/analytic_leaf.hpp"
 
 using namespace tb;
+using tb::test::ellipse_rings;
 using tb::test::message_of;
-
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-// An ellipse (semi-axes a, b) as concentric rings that include the boundary,
-// so the extents are exactly 2a and 2b; optionally bent onto an arc of radius
-// R along its length, then rotated and moved.
-PointCloud ellipse_rings(double a, double b, double R, const Eigen::Matrix3d& rot, const Vec3& shift) {
-  PointCloud c;
-  for (int ring = 1; ring <= 20; ++ring) {
-    const double f = ring / 20.0;
-    for (int k = 0; k < 360; ++k) {
-      const double th = 2 * kPi * k / 360.0;
-      const double s = f * a * std::cos(th), t = f * b * std::sin(th);
-      Vec3 p = std::isinf(R) ? Vec3(s, t, 0) : Vec3(R * std::sin(s / R), t, R * (1 - std::cos(s / R)));
-      c.points.push_back(rot * p + shift);
-    }
-  }
-  c.points.push_back(shift + rot * Vec3::Zero());
-  return c;
-}
-
-Eigen::Matrix3d tilt(double inclination_deg, double azimuth_deg) {
-  return (Eigen::AngleAxisd(azimuth_deg * kPi / 180, Vec3::UnitZ()) *
-          Eigen::AngleAxisd(inclination_deg * kPi / 180, Vec3::UnitY()))
-      .toRotationMatrix();
-}
-
-
-}  // namespace
+using tb::test::tilt;
 
 TEST(PcaBox, FlatEllipseGivesFullAxesInAnyPose) {
   const double a = 0.07, b = 0.03;
@@ -67,24 +39,6 @@ TEST(PcaBox, BentEllipseGivesTheChordNotTheArc) {
   EXPECT_NEAR(r.leaf_length, 2 * R * std::sin(a / R), 1e-12);
   EXPECT_NEAR(r.leaf_width, 2 * b, 1e-12);
   EXPECT_LT(r.leaf_length, 2 * a * 0.9);  // 11 % short at a / R = 0.8
-}
-
-TEST(PcaNormal, FlatAndSymmetricallyBentLeavesGiveTheTilt) {
-  for (double inc : {0.0, 10.0, 45.0, 80.0, 90.0}) {
-    const auto flat = angle_pca_normal(ellipse_rings(0.06, 0.03, INFINITY, tilt(inc, 33), Vec3::Zero()), Vec3::UnitZ());
-    EXPECT_NEAR(flat.leaf_inclination, inc, 1e-9);
-    // Symmetric bend: the mean normal is the normal at the centre.
-    const auto bent = angle_pca_normal(ellipse_rings(0.06, 0.03, 0.15, tilt(inc, 33), Vec3::Zero()), Vec3::UnitZ());
-    EXPECT_NEAR(bent.leaf_inclination, inc, 1e-9);
-  }
-}
-
-TEST(PcaNormal, ZenithComesFromTheSampleFrame) {
-  // The same flat leaf lying in the x-z plane is vertical for a z-up frame and
-  // horizontal for a y-up frame (Kinect camera frames have y up).
-  const auto c = ellipse_rings(0.06, 0.03, INFINITY, tilt(90, 90), Vec3::Zero());
-  EXPECT_NEAR(angle_pca_normal(c, Vec3::UnitZ()).leaf_inclination, 90.0, 1e-9);
-  EXPECT_NEAR(angle_pca_normal(c, Vec3::UnitY()).leaf_inclination, 0.0, 1e-9);
 }
 
 TEST(PcaBox, DegenerateLeavesGiveClearErrors) {
