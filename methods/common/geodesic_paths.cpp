@@ -144,7 +144,8 @@ Measurement geodesic_measurement(const GeodesicResult& r, const GeodesicOptions&
   out.details["width_expanded"] = static_cast<double>(r.width_path.expanded);
   out.notes.push_back(r.key_points.note());
   out.notes.push_back("graph: " + graph_name(o));
-  if (r.moved_off_fragment) out.notes.push_back("key points: snapped into the largest graph component (fragments ignored)");
+  if (r.moved_off_fragment)
+    out.notes.push_back("key points: snapped into the largest graph component (fragments ignored)");
   return out;
 }
 

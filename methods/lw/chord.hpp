@@ -9,8 +9,8 @@
 // base and tip", not "how long is the midrib".
 //
 // Key points: from the sample where it has them (option
-// use_sample_key_points), else the automatic rule of
-// eggplant-lw 2.2 (methods/common/key_points.hpp).
+// use_sample_key_points), else the automatic rule of eggplant-lw 2.2
+// (methods/common/key_points.hpp).
 //
 // Preconditions: at least 3 points, not all coincident, not collinear (the
 // PCA frame of the automatic rule; checked in both modes so that a leaf is
