@@ -22,7 +22,7 @@
 //       it (another segmentation, or centre_line = false) the axis is the
 //       PCA line of the part "stem"'s points within stem_window (0.05 m)
 //       along the axis of the leaf's junction (ours; leaf_stem_axis,
-//       methods/stem/corn_common.hpp);
+//       methods/common/ellipse.hpp);
 //   inlier distance 0.005 m (the paper fits MLS-smoothed points);
 //   refine = true: the kept plane is refitted by least squares (PCA) to its
 //       inliers, as PCL's SACSegmentation does with optimize coefficients
@@ -39,7 +39,7 @@
 #include <span>
 
 #include "core/geometry.hpp"
-#include "methods/stem/corn_common.hpp"
+#include "methods/common/ellipse.hpp"
 
 namespace tb {
 

@@ -31,7 +31,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
-#include "methods/stem/corn_common.hpp"
+#include "methods/common/ellipse.hpp"
 
 namespace tb {
 

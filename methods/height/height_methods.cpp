@@ -1,6 +1,6 @@
 // Registration of the plant height methods (lettuce-kinect 2.6.1, corn-kinect,
 // corn-tof 2.4.1). Each family lives in its own header/source pair.
-#include "methods/height/lettuce_height.hpp"
+#include "methods/height/absolute_soil.hpp"
 #include "methods/method.hpp"
 
 namespace tb {

@@ -11,7 +11,7 @@
 
 #include "core/error.hpp"
 #include "methods/stage.hpp"
-#include "methods/stem/corn_raster.hpp"
+#include "methods/common/raster.hpp"
 
 namespace tb {
 namespace {

@@ -70,7 +70,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
-#include "methods/stem/stem_slice_ellipse.hpp"
+#include "methods/stem/slice_ellipse.hpp"
 
 namespace tb {
 

@@ -31,7 +31,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
-#include "methods/stem/stem_ransac_ellipse.hpp"
+#include "methods/stem/ransac_ellipse.hpp"
 
 namespace tb {
 

@@ -4,10 +4,10 @@
 // header/source pair.
 #include "methods/angle/ransac_plane.hpp"
 #include "methods/angle/skeleton.hpp"
-#include "methods/height/corn_height.hpp"
+#include "methods/height/extent.hpp"
 #include "methods/method.hpp"
-#include "methods/stem/stem_ransac_ellipse.hpp"
-#include "methods/stem/stem_slice_ellipse.hpp"
+#include "methods/stem/ransac_ellipse.hpp"
+#include "methods/stem/slice_ellipse.hpp"
 
 namespace tb {
 

@@ -27,7 +27,7 @@
 #include <numbers>
 
 #include "core/random.hpp"
-#include "methods/height/lettuce_height.hpp"
+#include "methods/height/absolute_soil.hpp"
 #include "methods/stage/lettuce_hsi.hpp"
 #include "methods/stage/pot_cone.hpp"
 #include "synthetic/presets.hpp"

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "methods/height/lettuce_height.hpp"
+#include "methods/height/absolute_soil.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
 #include "methods/stage/lettuce_hsi.hpp"

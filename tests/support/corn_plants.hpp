@@ -1,5 +1,5 @@
 // Fixtures the corn stem, leaf-cut, height and angle tests share (defined
-// in tests/methods/stem_slice_ellipse_test.cpp).
+// in tests/methods/stem/slice_ellipse_test.cpp).
 #pragma once
 
 #include <Eigen/Core>

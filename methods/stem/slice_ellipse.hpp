@@ -54,7 +54,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
-#include "methods/stem/corn_common.hpp"
+#include "methods/common/ellipse.hpp"
 
 namespace tb {
 

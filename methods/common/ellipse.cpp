@@ -1,4 +1,4 @@
-#include "methods/stem/corn_common.hpp"
+#include "methods/common/ellipse.hpp"
 
 #include <algorithm>
 #include <cmath>

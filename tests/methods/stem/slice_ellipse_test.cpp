@@ -12,7 +12,7 @@
 
 #include "core/random.hpp"
 #include "methods/method.hpp"
-#include "methods/stem/stem_slice_ellipse.hpp"
+#include "methods/stem/slice_ellipse.hpp"
 #include "support/corn_plants.hpp"
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"

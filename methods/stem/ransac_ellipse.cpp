@@ -1,4 +1,4 @@
-#include "methods/stem/stem_ransac_ellipse.hpp"
+#include "methods/stem/ransac_ellipse.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>

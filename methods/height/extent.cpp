@@ -1,4 +1,4 @@
-#include "methods/height/corn_height.hpp"
+#include "methods/height/extent.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include "core/error.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
-#include "methods/stem/corn_common.hpp"
+#include "methods/common/ellipse.hpp"
 
 namespace tb {
 namespace {

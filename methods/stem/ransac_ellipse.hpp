@@ -49,7 +49,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
-#include "methods/stem/corn_common.hpp"
+#include "methods/common/ellipse.hpp"
 
 namespace tb {
 

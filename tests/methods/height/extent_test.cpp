@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "methods/height/corn_height.hpp"
+#include "methods/height/extent.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
 #include "support/corn_plants.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "methods/height/lettuce_height.hpp"
+#include "methods/height/absolute_soil.hpp"
 #include "methods/stage/lettuce_hsi.hpp"
 #include "methods/stage/pot_cone.hpp"
 #include "support/errors.hpp"

@@ -1,4 +1,4 @@
-#include "methods/height/lettuce_height.hpp"
+#include "methods/height/absolute_soil.hpp"
 
 #include <algorithm>
 #include <cmath>

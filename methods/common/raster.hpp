@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 
-#include "methods/stem/corn_common.hpp"
+#include "methods/common/ellipse.hpp"
 
 namespace tb {
 

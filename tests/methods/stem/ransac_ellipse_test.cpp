@@ -11,7 +11,7 @@
 #include "core/random.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
-#include "methods/stem/stem_ransac_ellipse.hpp"
+#include "methods/stem/ransac_ellipse.hpp"
 #include "support/corn_plants.hpp"
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"

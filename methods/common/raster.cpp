@@ -1,4 +1,4 @@
-#include "methods/stem/corn_raster.hpp"
+#include "methods/common/raster.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "methods/stem/stem_slice_ellipse.hpp"
+#include "methods/stem/slice_ellipse.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "core/error.hpp"
 #include "methods/method.hpp"
-#include "methods/stem/corn_raster.hpp"
+#include "methods/common/raster.hpp"
 
 namespace tb {
 namespace {
