@@ -6,8 +6,17 @@
 #include <fmt/format.h>
 
 #include "methods/angle/pca_normal.hpp"
+#include "methods/angle/ransac_plane.hpp"
+#include "methods/angle/skeleton.hpp"
+#include "methods/height/absolute_plant_bottom.hpp"
+#include "methods/height/absolute_soil.hpp"
+#include "methods/height/extent.hpp"
+#include "methods/height/relative.hpp"
+#include "methods/height/stem.hpp"
 #include "methods/lw/pca_box.hpp"
 #include "methods/method.hpp"
+#include "methods/stem/ransac_ellipse.hpp"
+#include "methods/stem/slice_ellipse.hpp"
 
 namespace tb {
 
@@ -16,20 +25,25 @@ void register_lw_plane_methods(MethodCatalogue& catalogue);
 void register_lw_geodesic_methods(MethodCatalogue& catalogue);
 void register_area_leaf_methods(MethodCatalogue& catalogue);
 void register_area_plant_methods(MethodCatalogue& catalogue);
-void register_height_methods(MethodCatalogue& catalogue);
-void register_corn_methods(MethodCatalogue& catalogue);
 
 const MethodCatalogue& builtin_methods() {
   static const MethodCatalogue catalogue = [] {
     MethodCatalogue c;
     c.add(lw_pca_box_method());
     c.add(angle_pca_normal_method());
+    c.add(angle_ransac_plane_method());
+    c.add(angle_skeleton_method());
+    c.add(height_relative_method());
+    c.add(height_absolute_soil_method());
+    c.add(height_absolute_plant_bottom_method());
+    c.add(height_stem_method());
+    c.add(height_extent_method());
+    c.add(stem_slice_ellipse_method());
+    c.add(stem_ransac_ellipse_method());
     register_lw_plane_methods(c);
     register_lw_geodesic_methods(c);
     register_area_leaf_methods(c);
     register_area_plant_methods(c);
-    register_height_methods(c);
-    register_corn_methods(c);
     return c;
   }();
   return catalogue;

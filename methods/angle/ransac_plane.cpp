@@ -8,26 +8,29 @@
 #include "core/error.hpp"
 #include "core/random.hpp"
 #include "methods/common/pca.hpp"
-#include "methods/method.hpp"
-#include "methods/stage.hpp"
 
 namespace tb {
 namespace {
-
 constexpr const char* kId = "angle.ransac_plane";
-
-void check(const RansacPlaneOptions& o) {
-  if (!(o.radius > 0.0 && o.radius <= 10.0)) fail(fmt::format("{}: radius must lie in (0, 10] m, got {}", kId, o.radius));
-  if (!(o.probability > 0.0 && o.probability < 1.0))
-    fail(fmt::format("{}: probability must lie in (0, 1), got {}", kId, o.probability));
-  if (o.max_iterations < 1) fail(fmt::format("{}: max_iterations must be >= 1, got {}", kId, o.max_iterations));
-  if (!(o.inlier_distance > 0.0 && o.inlier_distance <= 1.0))
-    fail(fmt::format("{}: inlier_distance must lie in (0, 1] m, got {}", kId, o.inlier_distance));
-  if (!(o.stem_window >= 0.0 && o.stem_window <= 10.0))
-    fail(fmt::format("{}: stem_window must lie in [0, 10] m, got {}", kId, o.stem_window));
 }
 
-}  // namespace
+const OptionTable<RansacPlaneOptions>& RansacPlaneOptions::table() {
+  using O = RansacPlaneOptions;
+  const std::string paper = "corn-tof 3.4";
+  static const auto t =
+      OptionTable<O>()
+          .option("radius", &O::radius, Range::open_closed(0.0, 10.0), "m", "leaf points this close to the stem axis",
+                  paper)
+          .option("probability", &O::probability, Range::open(0.0, 1.0), "",
+                  "p: probability of drawing one all-inlier sample", paper)
+          .option("max_iterations", &O::max_iterations, Range::closed(1, 1e7), "count", "most RANSAC iterations", paper)
+          .option("inlier_distance", &O::inlier_distance, Range::open_closed(0.0, 1.0), "m",
+                  "a point this close to the plane is an inlier", "ours: not printed")
+          .flag("refine", &O::refine, "least-squares refit of the kept plane to its inliers",
+                "ours: PCL SACSegmentation's optimize-coefficients default")
+          .include(StemAxisOptions::table());
+  return t;
+}
 
 double ransac_iterations(double p, double w, int max_iterations) {
   const double cap = static_cast<double>(max_iterations);
@@ -39,7 +42,7 @@ double ransac_iterations(double p, double w, int max_iterations) {
 
 RansacPlaneResult angle_ransac_plane(std::span<const Vec3> leaf, const Line3& axis, const RansacPlaneOptions& o,
                                      std::uint64_t seed) {
-  check(o);
+  RansacPlaneOptions::table().check(o);
   std::vector<Vec3> near;
   for (const auto& p : leaf)
     if (axis.distance(p) <= o.radius) near.push_back(p);
@@ -47,7 +50,7 @@ RansacPlaneResult angle_ransac_plane(std::span<const Vec3> leaf, const Line3& ax
   r.axis = axis;
   r.near_points = near.size();
   if (near.size() < 3)
-    fail(fmt::format("{}: {} leaf points within {} m of the stem axis, a plane needs 3", kId, near.size(), o.radius));
+    fail(fmt::format("{} leaf points within {} m of the stem axis, a plane needs 3", near.size(), o.radius));
   const std::size_t n = near.size();
   Rng rng(seed);
   double k = o.max_iterations;
@@ -75,7 +78,7 @@ RansacPlaneResult angle_ransac_plane(std::span<const Vec3> leaf, const Line3& ax
       k = ransac_iterations(o.probability, static_cast<double>(best) / static_cast<double>(n), o.max_iterations);
     }
   }
-  if (!found) fail(fmt::format("{}: the {} leaf points near the stem are collinear: no plane", kId, n));
+  if (!found) fail(fmt::format("the {} leaf points near the stem are collinear: no plane", n));
   if (o.refine) {
     std::vector<Vec3> in;
     for (const auto& p : near)
@@ -92,54 +95,26 @@ RansacPlaneResult angle_ransac_plane(std::span<const Vec3> leaf, const Line3& ax
   return r;
 }
 
-namespace {
-
-const OptionBinder<RansacPlaneOptions>& binder() {
-  static const OptionBinder<RansacPlaneOptions> b = [] {
-    OptionBinder<RansacPlaneOptions> o;
-    const std::string paper = "corn-tof 3.4";
-    o.option("radius", &RansacPlaneOptions::radius, 1e-6, 10.0, "m", "leaf points this close to the stem axis", paper);
-    o.option("probability", &RansacPlaneOptions::probability, 1e-6, 1.0 - 1e-9, "",
-             "p: probability of drawing one all-inlier sample", paper);
-    o.option("max_iterations", &RansacPlaneOptions::max_iterations, 1, 1e7, "count", "most RANSAC iterations", paper);
-    o.option("inlier_distance", &RansacPlaneOptions::inlier_distance, 1e-9, 1.0, "m",
-             "a point this close to the plane is an inlier", "ours: not printed");
-    o.option("refine", &RansacPlaneOptions::refine, 0, 1, "", "least-squares refit of the kept plane to its inliers",
-             "ours: PCL SACSegmentation's optimize-coefficients default");
-    o.option("stem_window", &RansacPlaneOptions::stem_window, 0.0, 10.0, "m",
-             "stem axis from the stem points this far along it from the leaf's junction; 0 = all stem points",
-             "ours: used only without the centre line");
-    o.option("centre_line", &RansacPlaneOptions::centre_line, 0, 1, "",
-             "the stem axis is the slice-ellipse centre line L (part stem_axis) when the sample has it",
-             "corn-tof 2.4.3");
-    return o;
-  }();
-  return b;
-}
-
-}  // namespace
-
-void register_angle_ransac_plane(MethodCatalogue& registry) {
-  Method m;
-  m.id = kId;
-  m.level = Level::Leaf;
-  m.traits = {Trait::LeafAngle};
-  m.citation = {"corn-tof", "2.4.3, 3.4"};
-  m.summary = "RANSAC plane (adaptive k) of the leaf points within 0.05 m of the stem axis; angle between plane and "
-              "axis";
-  m.options = binder().specs();
-  m.measure = [](const Sample& sample, const MethodCall& call) {
-    const auto o = binder().apply(kId, call.settings);
-    std::string axis_source;
-    const Line3 axis = leaf_stem_axis(sample, o.centre_line, o.stem_window, kId, &axis_source);
-    const RansacPlaneResult r = angle_ransac_plane(sample.cloud.points, axis, o, call.seed);
-    Measurement out;
-    out.values[Trait::LeafAngle] = r.leaf_angle;
-    out.notes.push_back(fmt::format("{} leaf points within {} m of the stem axis ({}), {} inliers after {} iterations",
-                                    r.near_points, o.radius, axis_source, r.inliers, r.iterations));
-    return out;
-  };
-  registry.add(std::move(m));
+Method angle_ransac_plane_method() {
+  return make_method<RansacPlaneOptions>(
+      {.id = kId,
+       .level = Level::Leaf,
+       .traits = {Trait::LeafAngle},
+       .citation = {"corn-tof", "2.4.3, 3.4"},
+       .summary = "RANSAC plane (adaptive k) of the leaf points within 0.05 m of the stem axis; angle between plane "
+                  "and axis"},
+      [](const Sample& sample, const RansacPlaneOptions& o, std::uint64_t seed) {
+        std::string axis_source;
+        const Line3 axis = leaf_stem_axis(sample, o, kId, &axis_source);
+        const RansacPlaneResult r = angle_ransac_plane(sample.cloud.points, axis, o, seed);
+        Measurement out;
+        out.values[Trait::LeafAngle] = r.leaf_angle;
+        out.details["near_points"] = static_cast<double>(r.near_points);
+        out.details["inliers"] = static_cast<double>(r.inliers);
+        out.details["iterations"] = static_cast<double>(r.iterations);
+        out.notes.push_back("stem axis: " + axis_source);
+        return out;
+      });
 }
 
 }  // namespace tb

@@ -11,8 +11,7 @@
 // that plane and the stem axis: asin(|n . a|) for the plane's unit normal n
 // and the axis direction a, 0-90 degrees (the synthetic truth's definition,
 // synthetic/leaf_blade.hpp, over the true surface within the same radius).
-// Defaults are the paper's (3.4): radius 0.05 m, p = 0.99, at most 500
-// iterations.
+// The radius, p and the most iterations are the paper's (3.4).
 //
 // Where the paper is silent (ours):
 //   the stem axis is the paper's L, the slice-ellipse centre line
@@ -22,7 +21,7 @@
 //       it (another segmentation, or centre_line = false) the axis is the
 //       PCA line of the part "stem"'s points within stem_window (0.05 m)
 //       along the axis of the leaf's junction (ours; leaf_stem_axis,
-//       methods/common/ellipse.hpp);
+//       methods/common/stem_axis.hpp);
 //   inlier distance 0.005 m (the paper fits MLS-smoothed points);
 //   refine = true: the kept plane is refitted by least squares (PCA) to its
 //       inliers, as PCL's SACSegmentation does with optimize coefficients
@@ -30,7 +29,7 @@
 //   a degenerate sample (collinear points) counts as an iteration.
 //
 // Preconditions: at least 3 leaf points within the radius, not collinear;
-// a stem centre line or at least 3 stem points. Throws tb::Error naming angle.ransac_plane and the
+// a stem centre line or at least 3 stem points. Throws tb::Error naming the
 // value otherwise. Deterministic given the seed. Cost O(k n).
 #pragma once
 
@@ -39,20 +38,19 @@
 #include <span>
 
 #include "core/geometry.hpp"
-#include "methods/common/ellipse.hpp"
+#include "methods/common/line.hpp"
+#include "methods/common/stem_axis.hpp"
+#include "methods/method.hpp"
 
 namespace tb {
 
-class MethodCatalogue;
-
-struct RansacPlaneOptions {
-  double radius = 0.05;            // m, leaf points this close to the stem axis, (0, 10] (corn-tof 3.4)
-  double probability = 0.99;       // p, (0, 1) (corn-tof 3.4)
-  int max_iterations = 500;        // [1, 1e7] (corn-tof 3.4)
-  double inlier_distance = 0.005;  // m, (0, 1] (ours)
+struct RansacPlaneOptions : StemAxisOptions {
+  double radius = 0.05;            // m, leaf points this close to the stem axis
+  double probability = 0.99;       // p
+  int max_iterations = 500;
+  double inlier_distance = 0.005;  // m (ours)
   bool refine = true;              // least-squares refit to the inliers (ours, PCL's default)
-  double stem_window = 0.05;       // m, stem points this far along the axis from the junction, [0, 10]; 0 = all (ours)
-  bool centre_line = true;         // the stem centre line L when the sample has it (corn-tof 2.4.3)
+  [[nodiscard]] static const OptionTable<RansacPlaneOptions>& table();
 };
 
 struct RansacPlaneResult {
@@ -70,6 +68,7 @@ struct RansacPlaneResult {
 // Number of RANSAC iterations k for inlier ratio w (corn-tof 2.4.3), capped.
 [[nodiscard]] double ransac_iterations(double probability, double inlier_ratio, int max_iterations);
 
-void register_angle_ransac_plane(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method angle_ransac_plane_method();
 
 }  // namespace tb

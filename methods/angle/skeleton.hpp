@@ -22,27 +22,26 @@
 // the first 5 cm, which on a leaf that arches away from the stem is
 // steeper than the plane near the stem is.
 //
-// Preconditions: a stem centre line or at least 3 stem points, at least 2 skeleton nodes within
-// initial_length. Throws tb::Error naming angle.skeleton otherwise.
-// Deterministic. Cost O(n log n).
+// Preconditions: a stem centre line or at least 3 stem points, at least 2
+// skeleton nodes within initial_length. Throws tb::Error naming the value
+// otherwise. Deterministic. Cost O(n log n).
 #pragma once
 
 #include <span>
 #include <vector>
 
 #include "core/geometry.hpp"
-#include "methods/common/ellipse.hpp"
+#include "methods/common/line.hpp"
+#include "methods/common/stem_axis.hpp"
+#include "methods/method.hpp"
 
 namespace tb {
 
-class MethodCatalogue;
-
-struct SkeletonAngleOptions {
-  int neighbours = 8;           // k of the kNN graph, [1, 100] (ours)
-  double bin = 0.005;           // m, width of the geodesic level sets, (0, 1] (ours)
-  double initial_length = 0.05; // m, skeleton length for the initial direction, (0, 10] (ours)
-  double stem_window = 0.05;    // m, as angle.ransac_plane's, [0, 10] (ours)
-  bool centre_line = true;      // as angle.ransac_plane's (corn-tof 2.4.3)
+struct SkeletonAngleOptions : StemAxisOptions {  // the stem axis as angle.ransac_plane finds it
+  int neighbours = 8;            // k of the kNN graph (ours)
+  double bin = 0.005;            // m, width of the geodesic level sets (ours)
+  double initial_length = 0.05;  // m, skeleton length for the initial direction (ours)
+  [[nodiscard]] static const OptionTable<SkeletonAngleOptions>& table();
 };
 
 struct SkeletonAngleResult {
@@ -56,6 +55,7 @@ struct SkeletonAngleResult {
 [[nodiscard]] SkeletonAngleResult angle_skeleton(std::span<const Vec3> leaf, const Line3& axis,
                                                  const SkeletonAngleOptions& options = {});
 
-void register_angle_skeleton(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method angle_skeleton_method();
 
 }  // namespace tb

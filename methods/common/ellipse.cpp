@@ -2,14 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
-#include <map>
 #include <numbers>
-
-#include "core/error.hpp"
-#include "core/organ.hpp"
-#include "methods/common/pca.hpp"
-#include "methods/stage.hpp"
 
 namespace tb {
 
@@ -71,91 +64,6 @@ double ellipse_intersection_area(const Ellipse2& a, const Ellipse2& b, int grid)
     }
   }
   return static_cast<double>(inside) * dx * dy;
-}
-
-double Line3::distance(const Vec3& p) const noexcept {
-  const Vec3 d = p - point;
-  return (d - d.dot(direction) * direction).norm();
-}
-
-Line3 pca_line(std::span<const Vec3> points, const Vec3& up, const std::string& method) {
-  const PcaFrame f = pca_frame(points, method, false);
-  Line3 l;
-  l.point = f.centroid;
-  l.direction = f.axis(0).normalized();
-  if (l.direction.dot(up) < 0.0) l.direction = -l.direction;
-  return l;
-}
-
-Line3 stem_axis_near_leaf(std::span<const Vec3> stem, std::span<const Vec3> leaf, double window, const Vec3& up,
-                          const std::string& method) {
-  if (stem.size() < 3) fail(fmt::format("{}: {} stem points, the stem axis needs 3", method, stem.size()));
-  const Line3 all = pca_line(stem, up, method);
-  if (!(window > 0.0) || leaf.empty()) return all;
-  const Vec3* junction = &leaf.front();
-  double best = all.distance(leaf.front());
-  for (const auto& p : leaf)
-    if (const double d = all.distance(p); d < best) best = d, junction = &p;
-  const double t0 = all.along(*junction);
-  std::vector<Vec3> near;
-  for (const auto& p : stem)
-    if (std::abs(all.along(p) - t0) <= window) near.push_back(p);
-  if (near.size() < 10) return all;
-  return pca_line(near, up, method);
-}
-
-Line3 leaf_stem_axis(const Sample& leaf, bool centre_line, double window, const std::string& method,
-                     std::string* source) {
-  if (const auto it = leaf.parts.find(kPartStemAxis); centre_line && it != leaf.parts.end() && it->second.size() >= 2) {
-    const auto& c = it->second.points;
-    bool distinct = false;
-    for (const auto& p : c) distinct = distinct || (p - c.front()).norm() > 0.0;
-    if (distinct) {
-      if (source) *source = fmt::format("the stem centre line L through {} slice-ellipse centres", c.size());
-      if (c.size() >= 3) return pca_line(c, leaf.frame.up, method);
-      Line3 l{c.front(), (c.back() - c.front()).normalized()};
-      if (l.direction.dot(leaf.frame.up) < 0) l.direction = -l.direction;
-      return l;
-    }
-  }
-  const auto it = leaf.parts.find(kPartStem);
-  if (it == leaf.parts.end() || it->second.empty())
-    fail(fmt::format("{}: the leaf sample has no '{}' or '{}' part (its plant's stem centre line or stem points, which "
-                     "the pipeline supplies): no stem axis",
-                     method, kPartStemAxis, kPartStem));
-  if (source) *source = fmt::format("the PCA line of {} stem points near the junction", it->second.size());
-  return stem_axis_near_leaf(it->second.points, leaf.cloud.points, window, leaf.frame.up, method);
-}
-
-double line_angle_deg(const Vec3& a, const Vec3& b) {
-  const double c = std::abs(a.normalized().dot(b.normalized()));
-  return std::acos(std::min(1.0, c)) * 180.0 / std::numbers::pi;
-}
-
-PlantOrgans plant_organs(const Sample& sample, bool use_labels, const std::string& method) {
-  PlantOrgans o;
-  for (const auto& [name, cloud] : sample.parts)
-    if (is_leaf_part(name)) o.leaves.push_back(cloud);  // std::map: name order
-  if (const auto it = sample.parts.find(kPartStem); it != sample.parts.end()) o.stem = it->second;
-  if (!o.leaves.empty()) return o;
-  if (!use_labels)
-    fail(fmt::format("{}: the sample has no leaf parts (leaf_001, ...): run a leaf segmentation stage first "
-                     "(seg.corn_leaf_cut), or set use_labels=true to take the true organ labels",
-                     method));
-  if (!sample.cloud.has_labels())
-    fail(fmt::format("{}: use_labels=true but the sample has neither leaf parts nor point labels", method));
-  std::map<int, std::vector<std::size_t>> by_leaf;
-  std::vector<std::size_t> stem;
-  for (std::size_t i = 0; i < sample.cloud.size(); ++i) {
-    const int l = sample.cloud.labels[i];
-    if (organ::is_leaf(l)) by_leaf[l].push_back(i);
-    if (l == organ::stem) stem.push_back(i);
-  }
-  if (by_leaf.empty()) fail(fmt::format("{}: use_labels=true but no point carries a leaf label", method));
-  for (const auto& [label, idx] : by_leaf) o.leaves.push_back(sample.cloud.subset(idx));
-  if (o.stem.empty()) o.stem = sample.cloud.subset(stem);
-  o.from_labels = true;
-  return o;
 }
 
 }  // namespace tb

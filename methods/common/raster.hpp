@@ -1,9 +1,9 @@
-// Internal to the corn methods and stages (included by their .cpp files
-// only, so that OpenCV stays out of widely included headers): rasterising
-// projected points into binary images at corn-tof's pixel size, the
-// morphology and contour steps of 2.2.2-2.2.4 and 2.3.1-2.3.3 (OpenCV, as the
-// paper's Table A.4), and the conversion of OpenCV's fitted ellipses back to
-// metres.
+// Binary rasters of projected points and what corn-tof does with them
+// (2.2.2-2.2.4, 2.3.1-2.3.3; OpenCV, as the paper's Table A.4): rasterising
+// at its pixel size, morphology with disks, outer contours of components,
+// and OpenCV's fitted ellipses converted back to metres. Included by .cpp
+// files only (stem.slice_ellipse, seg.corn_leaf_cut), so that OpenCV stays
+// out of widely included headers.
 #pragma once
 
 #include <Eigen/Core>

@@ -10,15 +10,13 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
-#include "methods/method.hpp"
+#include "methods/common/vertical.hpp"
 #include "methods/stage.hpp"
 
 namespace tb {
 namespace {
 
 constexpr const char* kId = "stem.ransac_ellipse";
-
-void check(const RansacEllipseOptions& o) { check_ransac_ellipse(o, kId); }
 
 // Least squares of [x², xy, y², x, y] theta = -1 over `pts[idx]`.
 bool fit_conic(std::span<const Eigen::Vector2d> pts, std::span<const std::size_t> idx, double conic[5]) {
@@ -85,9 +83,37 @@ bool conic_ellipse(const double q[5], Ellipse2& e) {
   return true;
 }
 
+const OptionTable<StalkEllipseOptions>& StalkEllipseOptions::table() {
+  using O = StalkEllipseOptions;
+  static const auto t =
+      OptionTable<O>()
+          .option("section_height", &O::section_height, Range::closed(0.0, 10.0), "m",
+                  "height of the stalk section above the stem's lowest point",
+                  "ours: where the synthetic truth measures the stem axes (PlantSpec::stem_axes_height)")
+          .option("section_half_thickness", &O::section_half_thickness, Range::closed(1e-5, 1.0), "m",
+                  "half the thickness of the stalk section", "ours")
+          .option("inlier_distance", &O::inlier_distance, Range::open_closed(0.0, 1.0), "m",
+                  "a point this close to the ellipse is a standard point",
+                  "ours: corn-kinect's 'set threshold' is not printed; about the Kinect's noise at 1 m")
+          .option("max_fits", &O::max_fits, Range::closed(1, 1e7), "count",
+                  "most six-point groups (the paper: all n / 6)", "ours: caps the O(n²) pass")
+          .option("section_radius", &O::section_radius, Range::closed(0.0, 10.0), "m",
+                  "section points this close to the z axis (the stalk's line); 0 = all", "ours");
+  return t;
+}
+
+const OptionTable<RansacEllipseOptions>& RansacEllipseOptions::table() {
+  using O = RansacEllipseOptions;
+  static const auto t = OptionTable<O>()
+                            .include(StalkEllipseOptions::table())
+                            .flag("refine", &O::refine, "refit the conic to the standard points of the best group",
+                                  "ours (the paper keeps the six-point fit)");
+  return t;
+}
+
 RansacEllipseResult ransac_ellipse_2d(std::span<const Eigen::Vector2d> section, const RansacEllipseOptions& o,
                                       std::uint64_t seed) {
-  check(o);
+  RansacEllipseOptions::table().check(o);
   const std::size_t n = section.size();
   if (n < 6) fail(fmt::format("{}: the stalk section holds {} points, an ellipse fit needs 6", kId, n));
   // Centre and scale for conditioning.
@@ -150,6 +176,7 @@ RansacEllipseResult ransac_ellipse_2d(std::span<const Eigen::Vector2d> section, 
   return r;
 }
 
+// Transitional (issue 12): seg.stem_ellipse's wording of its range check.
 void check_ransac_ellipse(const RansacEllipseOptions& o, const char* who) {
   if (!(o.section_height >= 0.0 && o.section_height <= 10.0))
     fail(fmt::format("{}: section_height must lie in [0, 10] m, got {}", who, o.section_height));
@@ -162,11 +189,9 @@ void check_ransac_ellipse(const RansacEllipseOptions& o, const char* who) {
     fail(fmt::format("{}: section_radius must lie in [0, 10] m, got {}", who, o.section_radius));
 }
 
-StalkSection stalk_section(std::span<const Vec3> points, const RansacEllipseOptions& o, const char* who) {
-  double base = std::numeric_limits<double>::infinity();
-  for (const auto& p : points) base = std::min(base, p.z());
+StalkSection stalk_section(std::span<const Vec3> points, const StalkEllipseOptions& o, const char* who) {
   StalkSection s;
-  s.z = base + o.section_height;
+  s.z = lowest_z(points) + o.section_height;
   for (const auto& p : points)
     if (std::abs(p.z() - s.z) <= o.section_half_thickness &&
         (o.section_radius <= 0.0 || std::hypot(p.x(), p.y()) <= o.section_radius))
@@ -179,68 +204,38 @@ StalkSection stalk_section(std::span<const Vec3> points, const RansacEllipseOpti
 }
 
 RansacEllipseResult stem_ransac_ellipse(std::span<const Vec3> stem, const RansacEllipseOptions& o, std::uint64_t seed) {
-  check(o);
-  if (stem.empty()) fail(fmt::format("{}: no stem points", kId));
+  RansacEllipseOptions::table().check(o);
+  if (stem.empty()) fail("no stem points");
   const StalkSection section = stalk_section(stem, o, kId);
   RansacEllipseResult r = ransac_ellipse_2d(section.xy, o, seed);
   r.section_z = section.z;
   return r;
 }
 
-namespace {
-
-const OptionBinder<RansacEllipseOptions>& binder() {
-  static const OptionBinder<RansacEllipseOptions> b = [] {
-    OptionBinder<RansacEllipseOptions> o;
-    o.option("section_height", &RansacEllipseOptions::section_height, 0.0, 10.0, "m",
-             "height of the stalk section above the stem's lowest point",
-             "ours: where the synthetic truth measures the stem axes (PlantSpec::stem_axes_height)");
-    o.option("section_half_thickness", &RansacEllipseOptions::section_half_thickness, 1e-5, 1.0, "m",
-             "half the thickness of the stalk section", "ours");
-    o.option("inlier_distance", &RansacEllipseOptions::inlier_distance, 1e-9, 1.0, "m",
-             "a point this close to the ellipse is a standard point",
-             "ours: corn-kinect's 'set threshold' is not printed; about the Kinect's noise at 1 m");
-    o.option("max_fits", &RansacEllipseOptions::max_fits, 1, 1e7, "count",
-             "most six-point groups (the paper: all n / 6)", "ours: caps the O(n²) pass");
-    o.option("section_radius", &RansacEllipseOptions::section_radius, 0.0, 10.0, "m",
-             "section points this close to the z axis (the stalk's line); 0 = all", "ours");
-    o.option("refine", &RansacEllipseOptions::refine, 0, 1, "",
-             "refit the conic to the standard points of the best group", "ours (the paper keeps the six-point fit)");
-    return o;
-  }();
-  return b;
-}
-
-}  // namespace
-
-void register_stem_ransac_ellipse(MethodCatalogue& registry) {
-  Method m;
-  m.id = kId;
-  m.level = Level::Plant;
-  m.traits = {Trait::StemMajorAxis, Trait::StemMinorAxis};
-  m.citation = {"corn-kinect", "Ellipse fitting of corn stalk; eq. 1-2"};
-  m.summary = "least-squares conics on disjoint six-point groups of the stalk section; the one with most points "
-              "within a distance gives the axes (eq. 2)";
-  m.options = binder().specs();
-  m.measure = [](const Sample& sample, const MethodCall& call) {
-    const auto o = binder().apply(kId, call.settings);
-    if ((sample.frame.up - Vec3::UnitZ()).norm() > 1e-9)
-      fail(fmt::format("{}: needs the stalk along z (z up); the sample's up is ({}, {}, {})", kId, sample.frame.up.x(),
-                       sample.frame.up.y(), sample.frame.up.z()));
-    const auto it = sample.parts.find(kPartStem);
-    const bool has_stem = it != sample.parts.end() && !it->second.empty();
-    const PointCloud& cloud = has_stem ? it->second : sample.cloud;
-    const RansacEllipseResult r = stem_ransac_ellipse(cloud.points, o, call.seed);
-    Measurement out;
-    out.values[Trait::StemMajorAxis] = r.ellipse.major;
-    out.values[Trait::StemMinorAxis] = r.ellipse.minor;
-    out.notes.push_back(fmt::format("{}: section at z = {:.4f} m, {} points, {} of them within {} m of the best of {} "
-                                    "fits",
-                                    has_stem ? "stem part" : "whole cloud", r.section_z, r.section_points, r.inliers,
-                                    o.inlier_distance, r.fits));
-    return out;
-  };
-  registry.add(std::move(m));
+Method stem_ransac_ellipse_method() {
+  return make_method<RansacEllipseOptions>(
+      {.id = kId,
+       .level = Level::Plant,
+       .traits = {Trait::StemMajorAxis, Trait::StemMinorAxis},
+       .citation = {"corn-kinect", "Ellipse fitting of corn stalk; eq. 1-2"},
+       .summary = "least-squares conics on disjoint six-point groups of the stalk section; the one with most points "
+                  "within a distance gives the axes (eq. 2)"},
+      [](const Sample& sample, const RansacEllipseOptions& o, std::uint64_t seed) {
+        require_z_up(sample.frame, "the stalk along z (z up)");
+        const auto it = sample.parts.find(kPartStem);
+        const bool has_stem = it != sample.parts.end() && !it->second.empty();
+        const PointCloud& cloud = has_stem ? it->second : sample.cloud;
+        const RansacEllipseResult r = stem_ransac_ellipse(cloud.points, o, seed);
+        Measurement out;
+        out.values[Trait::StemMajorAxis] = r.ellipse.major;
+        out.values[Trait::StemMinorAxis] = r.ellipse.minor;
+        out.details["section_z_m"] = r.section_z;
+        out.details["section_points"] = static_cast<double>(r.section_points);
+        out.details["inliers"] = static_cast<double>(r.inliers);
+        out.details["fits"] = static_cast<double>(r.fits);
+        out.notes.push_back(has_stem ? "section of the stem part" : "section of the whole cloud");
+        return out;
+      });
 }
 
 }  // namespace tb

@@ -39,7 +39,7 @@
 //   Groups whose conic is not an ellipse (B² - 4AC >= 0) are skipped.
 //
 // Preconditions: z up; at least 6 section points not all on one conic
-// degenerate case. Throws tb::Error naming stem.ransac_ellipse otherwise.
+// degenerate case. Throws tb::Error naming the value otherwise.
 // Deterministic given the seed. Cost O(min(n/6, max_fits) n).
 #pragma once
 
@@ -50,18 +50,25 @@
 
 #include "core/geometry.hpp"
 #include "methods/common/ellipse.hpp"
+#include "methods/method.hpp"
 
 namespace tb {
 
-class MethodCatalogue;
+// The stalk section and its six-point fits: the options stem.ransac_ellipse
+// shares with seg.stem_ellipse, which grows the same ellipse into the stem
+// (a base of both options structs, the table include()d). All ours.
+struct StalkEllipseOptions {
+  double section_height = 0.02;           // m above the lowest point (the truth's caliper height)
+  double section_half_thickness = 0.005;  // m
+  double inlier_distance = 0.002;         // m (corn-kinect: "the set threshold")
+  int max_fits = 2000;                    // six-point groups
+  double section_radius = 0.0;            // m, 0 = all
+  [[nodiscard]] static const OptionTable<StalkEllipseOptions>& table();
+};
 
-struct RansacEllipseOptions {
-  double section_height = 0.02;          // m above the lowest point, [0, 10] (ours: the truth's caliper height)
-  double section_half_thickness = 0.005; // m, [1e-5, 1] (ours)
-  double inlier_distance = 0.002;        // m, (0, 1] (ours; corn-kinect: "the set threshold")
-  int max_fits = 2000;                   // most six-point groups tried, [1, 1e7] (ours)
-  bool refine = false;                   // refit to the inliers of the best group (ours)
-  double section_radius = 0.0;           // m, section points this close to the z axis, [0, 10]; 0 = all (ours)
+struct RansacEllipseOptions : StalkEllipseOptions {
+  bool refine = false;  // refit to the inliers of the best group (ours)
+  [[nodiscard]] static const OptionTable<RansacEllipseOptions>& table();
 };
 
 struct RansacEllipseResult {
@@ -73,7 +80,9 @@ struct RansacEllipseResult {
   double section_z = 0.0;       // m
 };
 
-// Throws tb::Error naming `who` when an option is out of range.
+// Transitional (issue 12): seg.stem_ellipse's range check of the options it
+// hands to the fit, with its own wording; throws tb::Error naming `who`.
+// Goes when seg.stem_ellipse include()s StalkEllipseOptions::table().
 void check_ransac_ellipse(const RansacEllipseOptions& options, const char* who);
 
 // The stalk's cross-section: the (x, y) of the points within
@@ -84,10 +93,11 @@ struct StalkSection {
   std::vector<Eigen::Vector2d> xy;
   double z = 0.0;  // m
 };
-[[nodiscard]] StalkSection stalk_section(std::span<const Vec3> points, const RansacEllipseOptions& options,
+[[nodiscard]] StalkSection stalk_section(std::span<const Vec3> points, const StalkEllipseOptions& options,
                                          const char* who);
 
-// The ellipse of 2-D points (the cross-section), seeded.
+// The ellipse of 2-D points (the cross-section), seeded. Its messages name
+// stem.ransac_ellipse (seg.stem_ellipse fits with it too).
 [[nodiscard]] RansacEllipseResult ransac_ellipse_2d(std::span<const Eigen::Vector2d> section,
                                                     const RansacEllipseOptions& options, std::uint64_t seed);
 // The section of `stem` (see above), then ransac_ellipse_2d.
@@ -98,6 +108,7 @@ struct StalkSection {
 // false when the conic is not a real ellipse.
 [[nodiscard]] bool conic_ellipse(const double conic[5], Ellipse2& ellipse);
 
-void register_stem_ransac_ellipse(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method stem_ransac_ellipse_method();
 
 }  // namespace tb

@@ -7,8 +7,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
-#include "methods/method.hpp"
 #include "methods/common/raster.hpp"
+#include "methods/common/vertical.hpp"
 
 namespace tb {
 namespace {
@@ -16,23 +16,6 @@ namespace {
 constexpr const char* kId = "stem.slice_ellipse";
 constexpr int kSamplePoints = 180;  // SAMPLE(e), ours
 constexpr int kOverlapGrid = 64;
-
-void check(const SliceEllipseOptions& o) {
-  if (o.slices < 1 || o.slices > 10000) fail(fmt::format("{}: slices must lie in [1, 10000], got {}", kId, o.slices));
-  if (!(o.half_thickness > 0.0 && o.half_thickness <= 1.0))
-    fail(fmt::format("{}: half_thickness must lie in (0, 1] m, got {}", kId, o.half_thickness));
-  if (!(o.pixel >= 1e-6 && o.pixel <= 0.1)) fail(fmt::format("{}: pixel must lie in [1e-6, 0.1] m, got {}", kId, o.pixel));
-  if (o.closing_radius < 0 || o.closing_radius > 1000)
-    fail(fmt::format("{}: closing_radius must lie in [0, 1000] px, got {}", kId, o.closing_radius));
-  if (o.min_component < 1) fail(fmt::format("{}: min_component must be >= 1 px, got {}", kId, o.min_component));
-  if (!(o.link_overlap > 0.0 && o.link_overlap <= 1.0))
-    fail(fmt::format("{}: link_overlap must lie in (0, 1], got {}", kId, o.link_overlap));
-  if (!(o.bottom_area_ratio >= 0.0))
-    fail(fmt::format("{}: bottom_area_ratio must be >= 0, got {}", kId, o.bottom_area_ratio));
-  if (!(o.large_area > 0.0) || !(o.small_area > 0.0) || !(o.small_area <= o.large_area))
-    fail(fmt::format("{}: need 0 < small_area (t_n) <= large_area (t_m), got t_n = {}, t_m = {}", kId, o.small_area,
-                     o.large_area));
-}
 
 bool overlapping(const Ellipse2& a, const Ellipse2& b, double tk) {
   const double aa = a.area(), ab = b.area();
@@ -43,14 +26,47 @@ bool overlapping(const Ellipse2& a, const Ellipse2& b, double tk) {
 
 }  // namespace
 
+const OptionTable<SliceEllipseOptions>& SliceEllipseOptions::table() {
+  using O = SliceEllipseOptions;
+  const std::string paper = "corn-tof 3.2";
+  static const auto t =
+      OptionTable<O>()
+          .option("slices", &O::slices, Range::closed(1, 10000), "count", "N_s: horizontal slices of the plant", paper)
+          .option("half_thickness", &O::half_thickness, Range::open_closed(0.0, 1.0), "m",
+                  "r: half the slice thickness", paper)
+          .option("pixel", &O::pixel, Range::closed(1e-6, 0.1), "m", "t_q: raster pixel size", paper)
+          .option("closing_radius", &O::closing_radius, Range::closed(0, 1000), "px", "d1: radius of the closing disk",
+                  paper)
+          .option("min_component", &O::min_component, Range::closed(1, 1e9), "px",
+                  "t_c: smallest connected component (pixels after closing) whose contour gets an ellipse", paper)
+          .option("link_overlap", &O::link_overlap, Range::open_closed(0.0, 1.0), "",
+                  "t_k: both |A n B| / |A| and |A n B| / |B| at least this to link", paper)
+          .option("large_area", &O::large_area, Range::open_closed(0.0, 1e6), "",
+                  "t_m: an ellipse this many times e3's area marks the leaves above the stem top", paper + ", Alg. 1")
+          .option("small_area", &O::small_area, Range::open_closed(0.0, 1e6), "",
+                  "t_n: below the large one, the first ellipse at most this many times e3's area is the stem top; at "
+                  "most t_m",
+                  paper + ", Alg. 1")
+          .option("bottom_area_ratio", &O::bottom_area_ratio, Range::closed(0.0, 1e6), "",
+                  "e1, e2: the bottom-most linked ellipses of at most this many times the median linked area; 0 = the "
+                  "paper's two bottom-most",
+                  "ours: leaf bases beside the stem base inflate the bottom ellipses (corn-tof 3.6, plant #4)")
+          .option("max_image_pixels", &O::max_image_pixels, Range::closed(1e4, 1e10), "px",
+                  "largest slice raster allowed", "ours: a guard against a wrong unit or a huge scene");
+  return t;
+}
+
 SliceEllipseStem stem_slice_ellipse(std::span<const Vec3> plant, const SliceEllipseOptions& o) {
-  check(o);
-  if (plant.size() < 5) fail(fmt::format("{}: need at least 5 plant points, got {}", kId, plant.size()));
+  SliceEllipseOptions::table().check(o);
+  if (!(o.small_area <= o.large_area))
+    fail(fmt::format("need 0 < small_area (t_n) <= large_area (t_m), got t_n = {}, t_m = {}", o.small_area,
+                     o.large_area));
+  if (plant.size() < 5) fail(fmt::format("need at least 5 plant points, got {}", plant.size()));
   SliceEllipseStem out;
   out.z_min = std::numeric_limits<double>::infinity();
   out.z_max = -out.z_min;
   for (const auto& p : plant) {
-    if (!p.allFinite()) fail(fmt::format("{}: a plant point is not finite", kId));
+    if (!p.allFinite()) fail("a plant point is not finite");
     out.z_min = std::min(out.z_min, p.z());
     out.z_max = std::max(out.z_max, p.z());
   }
@@ -75,9 +91,9 @@ SliceEllipseStem stem_slice_ellipse(std::span<const Vec3> plant, const SliceElli
     }
   }
   if (out.all.empty())
-    fail(fmt::format("{}: no slice has a component of at least {} px (t_c) after closing: too few points for a "
-                     "{} m pixel?",
-                     kId, o.min_component, o.pixel));
+    fail(fmt::format("no slice has a component of at least {} px (t_c) after closing: too few points for a {} m "
+                     "pixel?",
+                     o.min_component, o.pixel));
 
   // 2.2.5: the largest set of ellipses overlapping one ellipse.
   const std::size_t n = out.all.size();
@@ -155,63 +171,26 @@ SliceEllipseStem stem_slice_ellipse(std::span<const Vec3> plant, const SliceElli
   return out;
 }
 
-namespace {
-
-const OptionBinder<SliceEllipseOptions>& binder() {
-  static const OptionBinder<SliceEllipseOptions> b = [] {
-    OptionBinder<SliceEllipseOptions> o;
-    const std::string paper = "corn-tof 3.2";
-    o.option("slices", &SliceEllipseOptions::slices, 1, 10000, "count", "N_s: horizontal slices of the plant", paper);
-    o.option("half_thickness", &SliceEllipseOptions::half_thickness, 1e-6, 1.0, "m", "r: half the slice thickness",
-             paper);
-    o.option("pixel", &SliceEllipseOptions::pixel, 1e-6, 0.1, "m", "t_q: raster pixel size", paper);
-    o.option("closing_radius", &SliceEllipseOptions::closing_radius, 0, 1000, "px", "d1: radius of the closing disk",
-             paper);
-    o.option("min_component", &SliceEllipseOptions::min_component, 1, 1e9, "px",
-             "t_c: smallest connected component (pixels after closing) whose contour gets an ellipse", paper);
-    o.option("link_overlap", &SliceEllipseOptions::link_overlap, 1e-6, 1.0, "",
-             "t_k: both |A n B| / |A| and |A n B| / |B| at least this to link", paper);
-    o.option("large_area", &SliceEllipseOptions::large_area, 1e-6, 1e6, "",
-             "t_m: an ellipse this many times e3's area marks the leaves above the stem top", paper + ", Alg. 1");
-    o.option("small_area", &SliceEllipseOptions::small_area, 1e-6, 1e6, "",
-             "t_n: below the large one, the first ellipse at most this many times e3's area is the stem top",
-             paper + ", Alg. 1");
-    o.option("bottom_area_ratio", &SliceEllipseOptions::bottom_area_ratio, 0.0, 1e6, "",
-             "e1, e2: the bottom-most linked ellipses of at most this many times the median linked area; 0 = the "
-             "paper's two bottom-most",
-             "ours: leaf bases beside the stem base inflate the bottom ellipses (corn-tof 3.6, plant #4)");
-    o.option("max_image_pixels", &SliceEllipseOptions::max_image_pixels, 1e4, 1e10, "px",
-             "largest slice raster allowed", "ours: a guard against a wrong unit or a huge scene");
-    return o;
-  }();
-  return b;
-}
-
-}  // namespace
-
-void register_stem_slice_ellipse(MethodCatalogue& registry) {
-  Method m;
-  m.id = kId;
-  m.level = Level::Plant;
-  m.traits = {Trait::StemMajorAxis, Trait::StemMinorAxis};
-  m.citation = {"corn-tof", "2.2, Alg. 1, 2.4.1"};
-  m.summary = "horizontal slices rasterised, closed, contoured and ellipse-fitted; overlapping ellipses linked; e3 "
-              "from the two bottom ones gives the stem axes";
-  m.options = binder().specs();
-  m.measure = [](const Sample& sample, const MethodCall& call) {
-    const auto o = binder().apply(kId, call.settings);
-    if ((sample.frame.up - Vec3::UnitZ()).norm() > 1e-9)
-      fail(fmt::format("{}: needs z up; the sample's up is ({}, {}, {})", kId, sample.frame.up.x(),
-                       sample.frame.up.y(), sample.frame.up.z()));
-    const SliceEllipseStem r = stem_slice_ellipse(sample.cloud.points, o);
-    Measurement out;
-    out.values[Trait::StemMajorAxis] = r.e3.major;
-    out.values[Trait::StemMinorAxis] = r.e3.minor;
-    out.notes.push_back(fmt::format("{} ellipses in {} slices, linkage set {}, stem top z {:.4f} m (Alg. 1 stop {})",
-                                    r.all.size(), o.slices, r.linkage.size(), r.top.z(), r.stop + 1));
-    return out;
-  };
-  registry.add(std::move(m));
+Method stem_slice_ellipse_method() {
+  return make_method<SliceEllipseOptions>(
+      {.id = kId,
+       .level = Level::Plant,
+       .traits = {Trait::StemMajorAxis, Trait::StemMinorAxis},
+       .citation = {"corn-tof", "2.2, Alg. 1, 2.4.1"},
+       .summary = "horizontal slices rasterised, closed, contoured and ellipse-fitted; overlapping ellipses linked; e3 "
+                  "from the two bottom ones gives the stem axes"},
+      [](const Sample& sample, const SliceEllipseOptions& o) {
+        require_z_up(sample.frame, "z up");
+        const SliceEllipseStem r = stem_slice_ellipse(sample.cloud.points, o);
+        Measurement out;
+        out.values[Trait::StemMajorAxis] = r.e3.major;
+        out.values[Trait::StemMinorAxis] = r.e3.minor;
+        out.details["ellipses"] = static_cast<double>(r.all.size());
+        out.details["linkage_ellipses"] = static_cast<double>(r.linkage.size());
+        out.details["stem_top_z_m"] = r.top.z();
+        out.details["stop"] = static_cast<double>(r.stop + 1);  // Alg. 1's e_stop, 1-based in E2
+        return out;
+      });
 }
 
 }  // namespace tb

@@ -19,14 +19,14 @@
 // centre of e_stop the stem top (the paper's (x_t, y_t), used by leaf
 // cutting, 2.3.3).
 //
-// Defaults are the paper's (3.2): N_s = 50, r = 0.002 m, t_q = 0.1 mm, d1 a
-// disk of radius 20 px, t_c = 250 px, t_k = 20 %, t_m = 4, t_n = 3.
+// The defaults are the paper's (3.2), bottom_area_ratio and max_image_pixels
+// aside (ours).
 //
 // Where the paper is silent (ours):
 //   component size t_c counts the pixels of the closed component (the
 //       paper: "containing at least t_c points", |o| its area);
 //   pixel (i, j) stands for the point (x_0 + (i + 0.5) t_q, ...);
-//   |A n B| by a 96 x 96 midpoint grid over the two ellipses' boxes;
+//   |A n B| by a 64 x 64 midpoint grid over the two ellipses' boxes;
 //   ties between linkage sets of equal size: the first ellipse in (slice,
 //       contour) order;
 //   SAMPLE(e): 180 points evenly spaced in the ellipse's parameter;
@@ -44,9 +44,9 @@
 //       brings it within the taper between base and 2 cm.
 //
 // Preconditions: z up; at least 5 points; some slice with a component of
-// t_c pixels. Throws tb::Error naming stem.slice_ellipse and the value
-// otherwise. Deterministic. Cost: one raster per slice, each the size of
-// the slice's bounding box at t_q (a 0.4 m wide plant at 0.1 mm: 16 Mpx).
+// t_c pixels. Throws tb::Error naming the value otherwise. Deterministic.
+// Cost: one raster per slice, each the size of the slice's bounding box at
+// t_q (a 0.4 m wide plant at 0.1 mm: 16 Mpx).
 #pragma once
 
 #include <cstddef>
@@ -55,25 +55,23 @@
 
 #include "core/geometry.hpp"
 #include "methods/common/ellipse.hpp"
+#include "methods/common/line.hpp"
+#include "methods/method.hpp"
 
 namespace tb {
 
-class MethodCatalogue;
-
 struct SliceEllipseOptions {
-  int slices = 50;                // N_s, [1, 10000] (corn-tof 3.2)
-  double half_thickness = 0.002;  // r, m, half the slice thickness, (0, 1] (corn-tof 3.2)
-  double pixel = 0.0001;          // t_q, m, raster pixel size, [1e-6, 0.1] (corn-tof 3.2: 0.1 mm)
-  int closing_radius = 20;        // d1, px, radius of the closing disk, [0, 1000] (corn-tof 3.2)
-  int min_component = 250;        // t_c, px, smallest component kept, [1, 1e9] (corn-tof 3.2)
-  double link_overlap = 0.2;      // t_k, overlap fraction for linking, (0, 1] (corn-tof 3.2: 20 %)
-  double large_area = 4.0;        // t_m, x area of e3, (0, 1e6] (corn-tof 3.2)
-  double small_area = 3.0;        // t_n, x area of e3, (0, t_m] (corn-tof 3.2)
-  double max_image_pixels = 2e8;  // refuse slices whose raster would exceed this, [1e4, 1e10] (ours)
-  // e1, e2 = the two bottom-most linked ellipses of area at most this many
-  // times the linkage set's median area; 0 = the paper's two bottom-most,
-  // [0, 1e6] (ours: leaf bases near the soil merge with the stem there)
-  double bottom_area_ratio = 0.0;
+  int slices = 50;                // N_s
+  double half_thickness = 0.002;  // r, m
+  double pixel = 0.0001;          // t_q, m
+  int closing_radius = 20;        // d1, px
+  int min_component = 250;        // t_c, px
+  double link_overlap = 0.2;      // t_k
+  double large_area = 4.0;        // t_m, x area of e3
+  double small_area = 3.0;        // t_n, x area of e3; at most t_m
+  double max_image_pixels = 2e8;  // px (ours)
+  double bottom_area_ratio = 0.0; // x the linkage set's median area; 0 = the paper's two bottom-most (ours)
+  [[nodiscard]] static const OptionTable<SliceEllipseOptions>& table();
 };
 
 struct SliceEllipse {
@@ -97,8 +95,7 @@ struct SliceEllipseStem {
 
 [[nodiscard]] SliceEllipseStem stem_slice_ellipse(std::span<const Vec3> plant, const SliceEllipseOptions& options = {});
 
-// Registers stem.slice_ellipse (plant level; traits stem_major_axis,
-// stem_minor_axis).
-void register_stem_slice_ellipse(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method stem_slice_ellipse_method();
 
 }  // namespace tb

@@ -40,6 +40,7 @@
 #include "methods/angle/ransac_plane.hpp"
 #include "methods/angle/skeleton.hpp"
 #include "methods/height/extent.hpp"
+#include "methods/height/stem.hpp"
 #include "methods/stage/corn_leaf_cut.hpp"
 #include "methods/stage/stem_ellipse.hpp"
 #include "methods/stem/ransac_ellipse.hpp"

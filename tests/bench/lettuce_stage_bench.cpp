@@ -27,7 +27,9 @@
 #include <numbers>
 
 #include "core/random.hpp"
+#include "methods/height/absolute_plant_bottom.hpp"
 #include "methods/height/absolute_soil.hpp"
+#include "methods/height/relative.hpp"
 #include "methods/stage/lettuce_hsi.hpp"
 #include "methods/stage/pot_cone.hpp"
 #include "synthetic/presets.hpp"

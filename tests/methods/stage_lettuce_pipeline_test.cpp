@@ -8,7 +8,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "harness/run.hpp"
+#include "methods/height/absolute_plant_bottom.hpp"
 #include "methods/height/absolute_soil.hpp"
+#include "methods/height/relative.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
 #include "methods/stage/lettuce_hsi.hpp"
@@ -150,7 +153,7 @@ TEST(StagesLettuce, RefusalsNameTheStageOrMethodAndTheValue) {
   (void)apply_stage(builtin_stages().get("filter.hsi_plant"), few, {});
   (void)apply_stage(builtin_stages().get("seg.pot_cone"), few, {});
   few.parts.at(kPartSoil).points.resize(5);
-  EXPECT_EQ(message_of([&] { (void)reg.get("height.absolute_soil").measure(few, {}); }),
+  EXPECT_EQ(run_one(reg.get("height.absolute_soil"), few, {}).error,
             "height.absolute_soil: 5 soil points, fewer than MinSoilPoints = 10: no soil height (lettuce-kinect 2.6.1)");
   MethodCall one;
   one.settings = {{"min_soil_points", "5"}};
@@ -161,14 +164,14 @@ TEST(StagesLettuce, RefusalsNameTheStageOrMethodAndTheValue) {
   const auto rel = reg.get("height.relative").measure(grey, {});
   EXPECT_NEAR(rel.values.at(Trait::HeightRelative), 0.25, 1e-12);
   EXPECT_EQ(rel.notes.at(0), "no parts and no colours: the whole cloud taken as the plant");
-  EXPECT_EQ(message_of([&] { (void)reg.get("height.absolute_plant_bottom").measure(grey, {}); }),
+  EXPECT_EQ(run_one(reg.get("height.absolute_plant_bottom"), grey, {}).error,
             "height.absolute_plant_bottom: the sample has no 'soil' and 'in_pot_plant' parts and its cloud no colours, "
             "so filter.hsi_plant cannot separate the plant from the pot and soil");
   // A stage failing inside a method: the method's id first.
   Sample plant_only;
   plant_only.cloud.points = {Vec3(0, 0, 0.2)};
   plant_only.cloud.colors = {Rgb{70, 140, 50}};
-  EXPECT_EQ(message_of([&] { (void)reg.get("height.absolute_soil").measure(plant_only, {}); }),
+  EXPECT_EQ(run_one(reg.get("height.absolute_soil"), plant_only, {}).error,
             "height.absolute_soil: running seg.pot_cone on the scan: seg.pot_cone: C1 (non-plant points with z in "
             "[0.029, 0.041] m) holds 0 points, fewer than min_circle_points = 10: no pot wall there?");
   MethodCall unknown;
@@ -209,7 +212,7 @@ TEST(StagesLettuce, PipelineOnASyntheticLettuceScan) {
     EXPECT_EQ(from_parts.notes.at(0), "plant and parts from the sample's stages") << id;
     EXPECT_EQ(from_scan.notes.at(0), "no filter.hsi_plant parts: ran filter.hsi_plant with its defaults") << id;
     // Measured on this scan: -0.5 mm (relative), -2.4 mm (soil), -0.9 mm
-    // (plant bottom); see height_lettuce_test.cpp for the spread.
+    // (plant bottom); see height/synthetic_sweep_test.cpp for the spread.
     EXPECT_NEAR(from_parts.values.at(t), s.truth.at(t), 0.003) << id;
   }
 }

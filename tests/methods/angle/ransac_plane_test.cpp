@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/random.hpp"
+#include "harness/run.hpp"
 #include "methods/angle/ransac_plane.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
@@ -20,18 +21,36 @@
 using namespace tb;
 using tb::test::message_of;
 
+// The shared leaf fixtures (support/corn_plants.hpp).
 namespace tb::test {
 
-// A leaf blade: the plane through the stem axis point (0, 0, z0) spanned by
-// t = (sin a, 0, cos a) (a from the vertical axis) and w = (0, 1, 0), for
-// s in [s0, s1] along t and |v| <= half_width, on a grid of `step`. Its
-// angle with the axis z is a.
 std::vector<Vec3> leaf_strip(double angle_deg, double z0, double s0, double s1, double half_width, double step) {
   const double a = angle_deg * std::numbers::pi / 180.0;
   const Vec3 t(std::sin(a), 0.0, std::cos(a)), w = Vec3::UnitY();
   std::vector<Vec3> out;
   for (double s = s0; s <= s1 + 1e-12; s += step)
     for (double v = -half_width; v <= half_width + 1e-12; v += step) out.push_back(Vec3(0, 0, z0) + s * t + v * w);
+  return out;
+}
+
+std::vector<CornLeaf> corn_leaves(const CornPlant& p) {
+  std::vector<std::size_t> stem;
+  for (std::size_t i = 0; i < p.plant.size(); ++i)
+    if (p.plant.labels[i] == organ::stem) stem.push_back(i);
+  std::vector<CornLeaf> out;
+  for (std::size_t k = 0; k < p.sample.model.leaves.size(); ++k) {
+    const auto truth = p.sample.model.leaves[k].truth.find(Trait::LeafAngle);
+    if (truth == p.sample.model.leaves[k].truth.end()) continue;
+    std::vector<std::size_t> idx;
+    for (std::size_t i = 0; i < p.plant.size(); ++i)
+      if (p.plant.labels[i] == organ::leaf(static_cast<int>(k) + 1)) idx.push_back(i);
+    CornLeaf leaf;
+    leaf.sample.cloud = p.plant.subset(idx);
+    leaf.sample.parts[kPartStem] = p.plant.subset(stem);
+    leaf.index = k;
+    leaf.truth = truth->second;
+    out.push_back(std::move(leaf));
+  }
   return out;
 }
 
@@ -139,11 +158,31 @@ TEST(AngleRansacPlane, Errors) {
             "points, which the pipeline supplies): no stem axis");
   const Line3 far{Vec3(1, 1, 0), Vec3::UnitZ()};
   EXPECT_EQ(message_of([&] { (void)angle_ransac_plane(leaf, far, {}, 1); }),
-            "angle.ransac_plane: 0 leaf points within 0.05 m of the stem axis, a plane needs 3");
+            "0 leaf points within 0.05 m of the stem axis, a plane needs 3");
   RansacPlaneOptions o;
   o.probability = 1.0;
   EXPECT_EQ(message_of([&] { (void)angle_ransac_plane(leaf, far, o, 1); }),
-            "angle.ransac_plane: probability must lie in (0, 1), got 1");
+            "option probability = 1 is outside its valid range (0, 1)");
+}
+
+// The catalogue entry: counts in the details, the axis in the notes, and
+// the method's own refusals named by the harness.
+TEST(AngleRansacPlane, CatalogueEntryDetailsAndMessages) {
+  const auto stem = tb::test::elliptic_cylinder(0.005, 0.004, 0.3, {0, 0}, 0.0, 0.2, 0.002, 36);
+  Sample s = leaf_sample(leaf_strip(45.0, 0.1, 0.006, 0.2, 0.02, 0.002), stem);
+  const auto& method = builtin_methods().get("angle.ransac_plane");
+  const Measurement m = method.measure(s, {});
+  const RansacPlaneOptions o;
+  const RansacPlaneResult r = angle_ransac_plane(s.cloud.points, leaf_stem_axis(s, o, "test"), o, 0);  // seed 0: {}
+  EXPECT_EQ(m.values.at(Trait::LeafAngle), r.leaf_angle);
+  EXPECT_EQ(m.details.at("near_points"), static_cast<double>(r.near_points));
+  EXPECT_EQ(m.details.at("inliers"), static_cast<double>(r.inliers));
+  EXPECT_EQ(m.details.at("iterations"), static_cast<double>(r.iterations));
+  ASSERT_EQ(m.notes.size(), 1u);
+  EXPECT_EQ(m.notes.front().rfind("stem axis: the PCA line of ", 0), 0u) << m.notes.front();
+  for (auto& p : s.cloud.points) p.x() += 1.0;  // the leaf away from the stem
+  EXPECT_EQ(run_one(method, s, {}).error,
+            "angle.ransac_plane: 0 leaf points within 0.05 m of the stem axis, a plane needs 3");
 }
 
 // Synthetic V3 maize (ideal sensor): each leaf's points (true labels) with
@@ -154,28 +193,19 @@ TEST(AngleRansacPlane, SyntheticCornTofLeaves) {
   int n = 0;
   for (int index = 0; index < 5; ++index) {
     const auto& p = tb::test::corn_plant("corn-tof-v3", index, SensorKind::Ideal, 1e6);
-    std::vector<std::size_t> stem;
-    for (std::size_t i = 0; i < p.plant.size(); ++i)
-      if (p.plant.labels[i] == organ::stem) stem.push_back(i);
-    for (std::size_t k = 0; k < p.sample.model.leaves.size(); ++k) {
-      const auto truth = p.sample.model.leaves[k].truth.find(Trait::LeafAngle);
-      if (truth == p.sample.model.leaves[k].truth.end()) continue;
-      std::vector<std::size_t> idx;
-      for (std::size_t i = 0; i < p.plant.size(); ++i)
-        if (p.plant.labels[i] == organ::leaf(static_cast<int>(k) + 1)) idx.push_back(i);
-      Sample s;
-      s.cloud = p.plant.subset(idx);
-      s.parts[kPartStem] = p.plant.subset(stem);
+    for (const auto& leaf : tb::test::corn_leaves(p)) {
+      const std::size_t k = leaf.index;
       MethodCall call;
       call.seed = 100 + k;
-      const double est = builtin_methods().get("angle.ransac_plane").measure(s, call).values.at(Trait::LeafAngle);
-      const double err = est - truth->second;
+      const double est =
+          builtin_methods().get("angle.ransac_plane").measure(leaf.sample, call).values.at(Trait::LeafAngle);
+      const double err = est - leaf.truth;
       std::printf("[ransac_plane] %s leaf %zu: %.2f deg (true %.2f, %+.2f)\n", p.sample.id.c_str(), k + 1, est,
-                  truth->second, err);
+                  leaf.truth, err);
       sum += std::abs(err);
       worst = std::max(worst, std::abs(err));
       ++n;
-      EXPECT_NEAR(est, truth->second, 5.0) << p.sample.id << " leaf " << k + 1;
+      EXPECT_NEAR(est, leaf.truth, 5.0) << p.sample.id << " leaf " << k + 1;
     }
   }
   std::printf("[ransac_plane] corn-tof-v3 ideal: %d leaves, mean |error| %.2f deg, worst %.2f deg\n", n, sum / n, worst);

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "harness/run.hpp"
 #include "methods/angle/skeleton.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
@@ -20,10 +21,6 @@
 
 using namespace tb;
 using tb::test::message_of;
-
-namespace tb::test {
-std::vector<Vec3> leaf_strip(double angle_deg, double z0, double s0, double s1, double half_width, double step);
-}  // namespace tb::test
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -74,11 +71,32 @@ TEST(AngleSkeleton, Errors) {
   SkeletonAngleOptions o;
   o.initial_length = 0.001;
   EXPECT_EQ(message_of([&] { (void)angle_skeleton(s.cloud.points, Line3{}, o); }),
-            "angle.skeleton: 0 skeleton nodes within initial_length = 0.001 m of the junction, the direction needs 2");
+            "0 skeleton nodes within initial_length = 0.001 m of the junction, the direction needs 2");
   o = {};
   o.bin = 0;
   EXPECT_EQ(message_of([&] { (void)angle_skeleton(s.cloud.points, Line3{}, o); }),
-            "angle.skeleton: bin must lie in (0, 1] m, got 0");
+            "option bin = 0 is outside its valid range (0, 1]");
+}
+
+// The catalogue entry: the skeleton's size and junction in the details,
+// the method's own refusals named by the harness.
+TEST(AngleSkeleton, CatalogueEntryDetailsAndMessages) {
+  Sample s;
+  s.cloud.points = tb::test::leaf_strip(30.0, 0.1, 0.006, 0.2, 0.01, 0.001);
+  s.parts[kPartStem].points = tb::test::elliptic_cylinder(0.005, 0.004, 0.0, {0, 0}, 0.0, 0.2, 0.002, 36);
+  const auto& method = builtin_methods().get("angle.skeleton");
+  const Measurement m = method.measure(s, {});
+  const SkeletonAngleOptions o;
+  const SkeletonAngleResult r = angle_skeleton(s.cloud.points, leaf_stem_axis(s, o, "test"), o);
+  EXPECT_EQ(m.values.at(Trait::LeafAngle), r.leaf_angle);
+  EXPECT_EQ(m.details.at("skeleton_nodes"), static_cast<double>(r.nodes.size()));
+  EXPECT_EQ(m.details.at("junction_x_m"), r.junction.x());
+  EXPECT_EQ(m.details.at("junction_y_m"), r.junction.y());
+  EXPECT_EQ(m.details.at("junction_z_m"), r.junction.z());
+  MethodCall call;
+  call.settings = {{"initial_length", "0.001"}};
+  EXPECT_EQ(run_one(method, s, call).error,
+            "angle.skeleton: 0 skeleton nodes within initial_length = 0.001 m of the junction, the direction needs 2");
 }
 
 TEST(AngleSkeleton, SyntheticCornTofLeaves) {
@@ -86,20 +104,9 @@ TEST(AngleSkeleton, SyntheticCornTofLeaves) {
   int n = 0;
   for (int index = 0; index < 5; ++index) {
     const auto& p = tb::test::corn_plant("corn-tof-v3", index, SensorKind::Ideal, 1e6);
-    std::vector<std::size_t> stem;
-    for (std::size_t i = 0; i < p.plant.size(); ++i)
-      if (p.plant.labels[i] == organ::stem) stem.push_back(i);
-    for (std::size_t k = 0; k < p.sample.model.leaves.size(); ++k) {
-      const auto truth = p.sample.model.leaves[k].truth.find(Trait::LeafAngle);
-      if (truth == p.sample.model.leaves[k].truth.end()) continue;
-      std::vector<std::size_t> idx;
-      for (std::size_t i = 0; i < p.plant.size(); ++i)
-        if (p.plant.labels[i] == organ::leaf(static_cast<int>(k) + 1)) idx.push_back(i);
-      Sample s;
-      s.cloud = p.plant.subset(idx);
-      s.parts[kPartStem] = p.plant.subset(stem);
-      const double est = builtin_methods().get("angle.skeleton").measure(s, {}).values.at(Trait::LeafAngle);
-      const double err = est - truth->second;
+    for (const auto& leaf : tb::test::corn_leaves(p)) {
+      const double est = builtin_methods().get("angle.skeleton").measure(leaf.sample, {}).values.at(Trait::LeafAngle);
+      const double err = est - leaf.truth;
       sum += std::abs(err);
       worst = std::max(worst, std::abs(err));
       ++n;

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/random.hpp"
+#include "harness/run.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
 #include "methods/stem/ransac_ellipse.hpp"
@@ -107,7 +108,7 @@ TEST(StemRansacEllipse, Errors) {
   RansacEllipseOptions o;
   o.inlier_distance = 0;
   EXPECT_EQ(message_of([&] { (void)stem_ransac_ellipse(few, o, 1); }),
-            "stem.ransac_ellipse: inlier_distance must lie in (0, 1] m, got 0");
+            "option inlier_distance = 0 is outside its valid range (0, 1]");
   std::vector<Eigen::Vector2d> line;
   for (int k = 0; k < 12; ++k) line.emplace_back(0.001 * k, 0.0);
   EXPECT_NE(message_of([&] { (void)ransac_ellipse_2d(line, {}, 1); }).find("is an ellipse"), std::string::npos);
@@ -137,4 +138,31 @@ TEST(StemRansacEllipse, SyntheticCornKinectStalks) {
     EXPECT_NEAR(em, tm, 0.02 * tm) << p.sample.id;
     EXPECT_NEAR(en, tn, 0.02 * tn) << p.sample.id;
   }
+}
+
+// The catalogue entry: the section and the fit in the details, the
+// method's own refusals named by the harness.
+TEST(StemRansacEllipse, CatalogueEntryDetailsAndMessages) {
+  Sample s;
+  s.level = Level::Plant;
+  s.cloud.points = tb::test::elliptic_cylinder(0.015, 0.012, 0.8, {0.05, 0.02}, 0.2, 0.3, 0.001, 180);
+  const auto& method = builtin_methods().get("stem.ransac_ellipse");
+  MethodCall call;
+  call.seed = 9;
+  const Measurement m = method.measure(s, call);
+  const RansacEllipseResult r = stem_ransac_ellipse(s.cloud.points, {}, 9);
+  EXPECT_EQ(m.values.at(Trait::StemMajorAxis), r.ellipse.major);
+  EXPECT_EQ(m.details.at("section_z_m"), r.section_z);
+  EXPECT_EQ(m.details.at("section_points"), static_cast<double>(r.section_points));
+  EXPECT_EQ(m.details.at("inliers"), static_cast<double>(r.inliers));
+  EXPECT_EQ(m.details.at("fits"), static_cast<double>(r.fits));
+  EXPECT_EQ(m.notes, std::vector<std::string>{"section of the whole cloud"});
+  s.frame.up = Vec3::UnitX();
+  EXPECT_EQ(run_one(method, s, call).error,
+            "stem.ransac_ellipse: needs the stalk along z (z up); the sample's up is (1, 0, 0)");
+  s.frame.up = Vec3::UnitZ();
+  s.parts[kPartStem].points = {{0, 0, 0}, {0.01, 0, 0}, {0, 0.01, 0}};
+  EXPECT_EQ(run_one(method, s, call).error,
+            "stem.ransac_ellipse: 0 points within 0.005 m of z = 0.0200 m (0.02 m above the lowest point), an "
+            "ellipse fit needs 6");
 }

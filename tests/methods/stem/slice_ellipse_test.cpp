@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "core/random.hpp"
+#include "harness/run.hpp"
 #include "methods/method.hpp"
 #include "methods/stem/slice_ellipse.hpp"
 #include "support/corn_plants.hpp"
@@ -87,6 +88,10 @@ TEST(StemSliceEllipse, EllipticCylinderGivesItsAxes) {
   const auto m = builtin_methods().get("stem.slice_ellipse").measure(s, {});
   EXPECT_DOUBLE_EQ(m.values.at(Trait::StemMajorAxis), r.e3.major);
   EXPECT_DOUBLE_EQ(m.values.at(Trait::StemMinorAxis), r.e3.minor);
+  EXPECT_EQ(m.details.at("ellipses"), 50.0);
+  EXPECT_EQ(m.details.at("linkage_ellipses"), 50.0);
+  EXPECT_EQ(m.details.at("stop"), 50.0);
+  EXPECT_EQ(m.details.at("stem_top_z_m"), r.top.z());
 }
 
 TEST(StemSliceEllipse, NoiseWidensTheOuterContour) {
@@ -122,15 +127,15 @@ TEST(StemSliceEllipse, MergedLeavesAboveStopTheStemAtItsTop) {
 
 TEST(StemSliceEllipse, Errors) {
   EXPECT_EQ(message_of([] { (void)stem_slice_ellipse(std::vector<Vec3>(4, Vec3::Zero())); }),
-            "stem.slice_ellipse: need at least 5 plant points, got 4");
+            "need at least 5 plant points, got 4");
   SliceEllipseOptions o;
   o.slices = 0;
   EXPECT_EQ(message_of([&] { (void)stem_slice_ellipse(std::vector<Vec3>(9, Vec3::Zero()), o); }),
-            "stem.slice_ellipse: slices must lie in [1, 10000], got 0");
+            "option slices = 0 is outside its valid range [1, 10000]");
   o = {};
   o.small_area = 5;
   EXPECT_EQ(message_of([&] { (void)stem_slice_ellipse(std::vector<Vec3>(9, Vec3::Zero()), o); }),
-            "stem.slice_ellipse: need 0 < small_area (t_n) <= large_area (t_m), got t_n = 5, t_m = 4");
+            "need 0 < small_area (t_n) <= large_area (t_m), got t_n = 5, t_m = 4");
   // Five scattered points: no component of 250 px.
   const std::vector<Vec3> sparse{{0, 0, 0}, {0.1, 0, 0.01}, {0, 0.1, 0.02}, {0.1, 0.1, 0.03}, {0.05, 0.05, 0.04}};
   EXPECT_NE(message_of([&] { (void)stem_slice_ellipse(sparse); }).find("no slice has a component of at least 250 px"),
@@ -140,6 +145,14 @@ TEST(StemSliceEllipse, Errors) {
   s.frame.up = Vec3::UnitY();
   EXPECT_NE(message_of([&] { (void)builtin_methods().get("stem.slice_ellipse").measure(s, {}); }).find("needs z up"),
             std::string::npos);
+  // What a user reads: the harness names the method.
+  EXPECT_EQ(run_one(builtin_methods().get("stem.slice_ellipse"), s, {}).error,
+            "stem.slice_ellipse: needs z up; the sample's up is (0, 1, 0)");
+  s.frame.up = Vec3::UnitZ();
+  MethodCall call;
+  call.settings = {{"small_area", "5"}};
+  EXPECT_EQ(run_one(builtin_methods().get("stem.slice_ellipse"), s, call).error,
+            "stem.slice_ellipse: need 0 < small_area (t_n) <= large_area (t_m), got t_n = 5, t_m = 4");
 }
 
 // Synthetic V3 maize (ideal sensor, 1 point per mm², plant points only)
