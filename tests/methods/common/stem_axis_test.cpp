@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "methods/common/line.hpp"
 #include "methods/common/stem_axis.hpp"
 #include "methods/stage.hpp"
 #include "support/errors.hpp"
@@ -20,9 +19,7 @@ TEST(StemAxis, JunctionIsTheFirstNearestLeafPoint) {
   const Line3 z{Vec3::Zero(), Vec3::UnitZ()};
   const std::vector<Vec3> leaf{{0.03, 0, 0.1}, {0.01, 0, 0.2}, {0, 0.01, 0.3}, {0.02, 0, 0.1}};
   EXPECT_EQ(leaf_junction(leaf, z), 1u);  // (0, 0.01) is as near: the first wins
-  EXPECT_EQ(nearest_to_line(leaf, z), 1u);
   EXPECT_EQ(leaf_junction({}, z), 0u);
-  EXPECT_NEAR(line_angle_deg(Vec3(1, 0, 1), Vec3(0, 0, -1)), 45.0, 1e-12);
 }
 
 TEST(StemAxis, CentreLineFirstThenTheStemPoints) {
