@@ -6,15 +6,19 @@
 #include <fmt/format.h>
 
 #include "methods/angle/pca_normal.hpp"
+#include "methods/area/facet_delaunay.hpp"
+#include "methods/area/gpt_mesh.hpp"
+#include "methods/area/projection_2d.hpp"
 #include "methods/lw/pca_box.hpp"
 #include "methods/method.hpp"
+#include "methods/perimeter/boundary_edges.hpp"
 
 namespace tb {
 
 // Transitional (issue 12): families not yet converted register from their own files.
 void register_lw_plane_methods(MethodCatalogue& catalogue);
 void register_lw_geodesic_methods(MethodCatalogue& catalogue);
-void register_area_leaf_methods(MethodCatalogue& catalogue);
+void register_area_boundary_polygon(MethodCatalogue& catalogue);
 void register_area_plant_methods(MethodCatalogue& catalogue);
 void register_height_methods(MethodCatalogue& catalogue);
 void register_corn_methods(MethodCatalogue& catalogue);
@@ -26,7 +30,11 @@ const MethodCatalogue& builtin_methods() {
     c.add(angle_pca_normal_method());
     register_lw_plane_methods(c);
     register_lw_geodesic_methods(c);
-    register_area_leaf_methods(c);
+    c.add(area_gpt_mesh_method());
+    c.add(perimeter_boundary_edges_method());
+    c.add(area_projection_2d_method());
+    c.add(area_facet_delaunay_method());
+    register_area_boundary_polygon(c);
     register_area_plant_methods(c);
     register_height_methods(c);
     register_corn_methods(c);

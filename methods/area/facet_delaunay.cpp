@@ -15,14 +15,14 @@
 #include <fmt/format.h>
 #include <limits>
 #include <memory>
-#include <nanoflann.hpp>
 #include <numbers>
 #include <numeric>
 
 #include "core/error.hpp"
-#include "methods/area/area_support.hpp"
 #include "methods/common/graph.hpp"
 #include "methods/common/pca.hpp"
+#include "methods/common/point_index.hpp"
+#include "methods/common/sampling_spacing.hpp"
 
 namespace tb {
 namespace {
@@ -30,37 +30,9 @@ namespace {
 constexpr const char* kId = "area.facet_delaunay";
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
-// nanoflann's dataset contract over a subset of the points (ids), so that
-// the growth can query only the points no facet has taken yet.
-struct SubsetAdaptor {
-  const std::vector<Vec3>* points = nullptr;
-  std::vector<std::uint32_t> ids;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return ids.size(); }
-  [[nodiscard]] double kdtree_get_pt(std::size_t i, std::size_t dim) const {
-    return (*points)[ids[i]][static_cast<int>(dim)];
-  }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;
-  }
-};
-using L2 = nanoflann::L2_Simple_Adaptor<double, SubsetAdaptor, double, std::uint32_t>;
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<L2, SubsetAdaptor, 3, std::uint32_t>;
-using Neighbour = std::pair<std::uint32_t, double>;  // (index in the adaptor, squared distance)
-
-struct SubsetTree {
-  SubsetAdaptor adaptor;
-  std::unique_ptr<KdTree> tree;
-  SubsetTree(const std::vector<Vec3>& pts, std::vector<std::uint32_t> ids) {
-    adaptor.points = &pts;
-    adaptor.ids = std::move(ids);
-    tree = std::make_unique<KdTree>(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-  }
-  // Squared radius, as nanoflann's L2 adaptor measures.
-  void ball(const Vec3& q, double radius2, std::vector<Neighbour>& out) const {
-    tree->radiusSearch(q.data(), radius2, out, nanoflann::SearchParams(32, 0.0F, false));
-  }
-};
+// The k-d tree leaf size the results were made with (PointIndex: it
+// decides which of equidistant points a query meets first).
+constexpr int kLeafSize = 10;
 
 struct PlaneFit {
   Vec3 centroid = Vec3::Zero();
@@ -146,11 +118,9 @@ PointFeatures point_features(const std::vector<Vec3>& pts, const FacetDelaunayOp
   out.normal.resize(n);
   out.curvature.resize(n);
   out.adjacency.assign(n * out.g, kNone);
-  std::vector<std::uint32_t> all(n);
-  std::iota(all.begin(), all.end(), 0u);
   const bool brute = n <= k + 1 || n < 64;
   const double spacing = brute ? 0.0 : sampling_spacing(pts, kId);
-  const SubsetTree tree(pts, all);
+  const PointIndex tree(pts, kLeafSize);
   // Area of a disc holding k + 1 points is (k + 1) s^2; 1.3 x its radius
   // holds them on most points at the first try.
   const double r0 = 1.3 * spacing * std::sqrt(static_cast<double>(k + 1) / std::numbers::pi);
@@ -171,7 +141,7 @@ PointFeatures point_features(const std::vector<Vec3>& pts, const FacetDelaunayOp
       } else {
         double r = hint;
         for (;;) {
-          tree.ball(pts[i], r * r, found);
+          tree.within(pts[i], r * r, found);
           if (found.size() >= k + 1) break;
           r *= 1.5;
         }
@@ -203,23 +173,6 @@ PointFeatures point_features(const std::vector<Vec3>& pts, const FacetDelaunayOp
 
 double line_cos(const Vec3& a, const Vec3& b) { return std::abs(a.dot(b)); }  // unsigned normals
 
-void check_options(const FacetDelaunayOptions& o) {
-  const auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
-  if (o.neighbours < 3 || o.neighbours > 1000) fail(fmt::format("{}: neighbours (K) must be in [3, 1000], got {}", kId, o.neighbours));
-  if (!in(o.facet_radius, 1e-5, 10.0)) fail(fmt::format("{}: facet_radius (r) must be in [1e-05, 10] m, got {}", kId, o.facet_radius));
-  if (!(o.normal_angle_deg > 0.0) || !in(o.normal_angle_deg, 0.0, 90.0))
-    fail(fmt::format("{}: normal_angle_deg (theta) must be in (0, 90], got {}", kId, o.normal_angle_deg));
-  if (!in(o.plane_distance, 1e-6, 10.0))
-    fail(fmt::format("{}: plane_distance (sigma1) must be in [1e-06, 10] m, got {}", kId, o.plane_distance));
-  if (!in(o.lambda, 1.0, 1000.0)) fail(fmt::format("{}: lambda must be in [1, 1000], got {}", kId, o.lambda));
-  if (o.pca_iterations < 1 || o.pca_iterations > 10)
-    fail(fmt::format("{}: pca_iterations must be in [1, 10], got {}", kId, o.pca_iterations));
-  if (o.kmeans_iterations < 0 || o.kmeans_iterations > 100)
-    fail(fmt::format("{}: kmeans_iterations must be in [0, 100], got {}", kId, o.kmeans_iterations));
-  if (o.growth_neighbours < 1 || o.growth_neighbours > 100)
-    fail(fmt::format("{}: growth_neighbours must be in [1, 100], got {}", kId, o.growth_neighbours));
-}
-
 // Seed growth (II-G-1a, conditions 1-3). Returns the facet of every point.
 std::vector<std::uint32_t> grow_facets(const std::vector<Vec3>& pts, const PointFeatures& feat,
                                        const FacetDelaunayOptions& o, std::vector<Vec3>& seed_normal) {
@@ -237,7 +190,7 @@ std::vector<std::uint32_t> grow_facets(const std::vector<Vec3>& pts, const Point
   // seeds (the leftovers of the first facets) do not scan the whole ball.
   std::vector<std::uint32_t> all(n);
   std::iota(all.begin(), all.end(), 0u);
-  auto tree = std::make_unique<SubsetTree>(pts, std::move(all));
+  auto tree = std::make_unique<PointIndex>(pts, std::move(all), kLeafSize);
   std::size_t taken_since_build = 0;
   std::vector<Neighbour> found;
   for (const std::uint32_t s : order) {
@@ -248,9 +201,9 @@ std::vector<std::uint32_t> grow_facets(const std::vector<Vec3>& pts, const Point
     label[s] = f;
     ++taken_since_build;
     if (ns.squaredNorm() > 0.0) {  // a seed with no plane takes nothing but itself
-      tree->ball(pts[s], r2, found);
+      tree->within(pts[s], r2, found);
       for (const auto& [local, d2] : found) {
-        const std::uint32_t j = tree->adaptor.ids[local];
+        const std::uint32_t j = tree->subset()[local];
         if (label[j] != kNone) continue;
         if (line_cos(feat.normal[j], ns) < cos_theta) continue;             // (2) normal angle < theta
         if (std::abs((pts[j] - pts[s]).dot(ns)) >= o.plane_distance) continue;  // (3) plane distance < sigma1
@@ -258,12 +211,12 @@ std::vector<std::uint32_t> grow_facets(const std::vector<Vec3>& pts, const Point
         ++taken_since_build;
       }
     }
-    if (2 * taken_since_build > tree->adaptor.ids.size() && tree->adaptor.ids.size() > 64) {
+    if (2 * taken_since_build > tree->subset().size() && tree->subset().size() > 64) {
       std::vector<std::uint32_t> rest;
-      for (const std::uint32_t j : tree->adaptor.ids)
+      for (const std::uint32_t j : tree->subset())
         if (label[j] == kNone) rest.push_back(j);
       if (rest.empty()) break;
-      tree = std::make_unique<SubsetTree>(pts, std::move(rest));
+      tree = std::make_unique<PointIndex>(pts, std::move(rest), kLeafSize);
       taken_since_build = 0;
     }
   }
@@ -402,37 +355,6 @@ FacetInfo triangulate_facet(const std::vector<Vec3>& pts, const std::uint32_t* m
   return info;
 }
 
-const OptionBinder<FacetDelaunayOptions>& binder() {
-  static const OptionBinder<FacetDelaunayOptions> b = [] {
-    OptionBinder<FacetDelaunayOptions> o;
-    o.option("neighbours", &FacetDelaunayOptions::neighbours, 3, 1000, "count",
-             "K: nearest neighbours of each point's PCA features", "mvs-ornamentals III-D-3: K = 150")
-        .option("facet_radius", &FacetDelaunayOptions::facet_radius, 1e-5, 10.0, "m",
-                "r: points join a seed's facet within this distance of the seed",
-                "mvs-ornamentals III-D-3: 0.067 m (Maranta), 0.060 m (Dieffenbachia)")
-        .option("normal_angle_deg", &FacetDelaunayOptions::normal_angle_deg, 1e-9, 90.0, "deg",
-                "theta: largest angle between a point's normal and the seed's",
-                "mvs-ornamentals III-D-3 (after its ref. [51]): 23 deg")
-        .option("plane_distance", &FacetDelaunayOptions::plane_distance, 1e-6, 10.0, "m",
-                "sigma1: largest distance of a point from the seed's plane",
-                "mvs-ornamentals III-D-3 (after its ref. [51]): 0.025 m")
-        .option("lambda", &FacetDelaunayOptions::lambda, 1.0, 1000.0, "",
-                "triangles with a side >= lambda x the facet's median side are dropped",
-                "mvs-ornamentals II-G-1d, III-D-3 (Fig. 18): 3.0")
-        .option("pca_iterations", &FacetDelaunayOptions::pca_iterations, 1, 10, "count",
-                "passes of the trimmed PCA of each neighbourhood",
-                "ours: the paper says 'iterative PCA' without a count")
-        .option("kmeans_iterations", &FacetDelaunayOptions::kmeans_iterations, 0, 100, "count",
-                "rounds of local k-means refinement of the facets' edges",
-                "ours: the paper gives no count; AreaFacetSweep shows 0 vs 5")
-        .option("growth_neighbours", &FacetDelaunayOptions::growth_neighbours, 1, 100, "count",
-                "nearest neighbours whose facets a point may move to in the k-means",
-                "ours: 'local' is not quantified in the paper");
-    return o;
-  }();
-  return b;
-}
-
 }  // namespace
 
 Eigen::Matrix3d rodrigues_rotation(const Vec3& p, const Vec3& q) {
@@ -453,8 +375,36 @@ Eigen::Matrix3d rodrigues_rotation(const Vec3& p, const Vec3& q) {
   return Eigen::Matrix3d::Identity() + omega * s + omega * omega * (1.0 - c);  // eq. 2
 }
 
+const OptionTable<FacetDelaunayOptions>& FacetDelaunayOptions::table() {
+  using O = FacetDelaunayOptions;
+  static const auto t = OptionTable<O>()
+      .option("neighbours", &O::neighbours, Range::closed(3, 1000), "count",
+              "K: nearest neighbours of each point's PCA features", "mvs-ornamentals III-D-3: K = 150")
+      .option("facet_radius", &O::facet_radius, Range::closed(1e-5, 10.0), "m",
+              "r: points join a seed's facet within this distance of the seed",
+              "mvs-ornamentals III-D-3: 0.067 m (Maranta), 0.060 m (Dieffenbachia)")
+      .option("normal_angle_deg", &O::normal_angle_deg, Range::open_closed(0.0, 90.0), "deg",
+              "theta: largest angle between a point's normal and the seed's",
+              "mvs-ornamentals III-D-3 (after its ref. [51]): 23 deg")
+      .option("plane_distance", &O::plane_distance, Range::closed(1e-6, 10.0), "m",
+              "sigma1: largest distance of a point from the seed's plane",
+              "mvs-ornamentals III-D-3 (after its ref. [51]): 0.025 m")
+      .option("lambda", &O::lambda, Range::closed(1.0, 1000.0), "",
+              "triangles with a side >= lambda x the facet's median side are dropped",
+              "mvs-ornamentals II-G-1d, III-D-3 (Fig. 18): 3.0")
+      .option("pca_iterations", &O::pca_iterations, Range::closed(1, 10), "count",
+              "passes of the trimmed PCA of each neighbourhood", "ours: the paper says 'iterative PCA' without a count")
+      .option("kmeans_iterations", &O::kmeans_iterations, Range::closed(0, 100), "count",
+              "rounds of local k-means refinement of the facets' edges",
+              "ours: the paper gives no count; AreaFacetSweep shows 0 vs 5")
+      .option("growth_neighbours", &O::growth_neighbours, Range::closed(1, 100), "count",
+              "nearest neighbours whose facets a point may move to in the k-means",
+              "ours: 'local' is not quantified in the paper");
+  return t;
+}
+
 FacetDelaunayResult area_facet_delaunay(const PointCloud& leaf, const FacetDelaunayOptions& o) {
-  check_options(o);
+  FacetDelaunayOptions::table().check(o);
   const PcaFrame frame = pca_frame(leaf.points, kId);  // 3 points, not coincident, not collinear
   const std::size_t n = leaf.size();
   // Work in Morton order: the ball queries then touch nearby memory
@@ -499,28 +449,28 @@ FacetDelaunayResult area_facet_delaunay(const PointCloud& leaf, const FacetDelau
   result.facet_of_point.resize(n);
   for (std::size_t i = 0; i < n; ++i) result.facet_of_point[order[i]] = renumber[label[i]];
   if (!(result.leaf_area > 0.0))
-    fail(fmt::format("{}: no facet kept a triangle ({} facets from {} points)", kId, facets, n));
+    fail(fmt::format("no facet kept a triangle ({} facets from {} points)", facets, n));
   return result;
 }
 
-void register_area_facet_delaunay(MethodCatalogue& registry) {
-  Method m;
-  m.id = kId;
-  m.level = Level::Leaf;
-  m.traits = {Trait::LeafArea};
-  m.citation = {"mvs-ornamentals", "II-G-1 a-d, eq. 2-4; III-D-3"};
-  m.summary = "facet over-segmentation, Rodrigues rotation of each facet onto XOY, 2-D Delaunay per facet without "
-              "triangles of a side >= lambda x median; sum over facets";
-  m.options = binder().specs();
-  m.measure = [](const Sample& s, const MethodCall& call) {
-    const auto r = area_facet_delaunay(s.cloud, binder().apply(kId, call.settings));
-    Measurement out;
-    out.values[Trait::LeafArea] = r.leaf_area;
-    out.notes.push_back(fmt::format("facets: {}, triangles {} ({} dropped), k-means rounds {}", r.facets.size(),
-                                    r.triangles, r.dropped, r.kmeans_rounds));
-    return out;
-  };
-  registry.add(std::move(m));
+Method area_facet_delaunay_method() {
+  return make_method<FacetDelaunayOptions>(
+      {.id = kId,
+       .level = Level::Leaf,
+       .traits = {Trait::LeafArea},
+       .citation = {"mvs-ornamentals", "II-G-1 a-d, eq. 2-4; III-D-3"},
+       .summary = "facet over-segmentation, Rodrigues rotation of each facet onto XOY, 2-D Delaunay per facet "
+                  "without triangles of a side >= lambda x median; sum over facets"},
+      [](const Sample& s, const FacetDelaunayOptions& o) {
+        const auto r = area_facet_delaunay(s.cloud, o);
+        Measurement out;
+        out.values[Trait::LeafArea] = r.leaf_area;
+        out.details["facets"] = static_cast<double>(r.facets.size());
+        out.details["triangles"] = static_cast<double>(r.triangles);
+        out.details["dropped_triangles"] = static_cast<double>(r.dropped);
+        out.details["kmeans_rounds"] = static_cast<double>(r.kmeans_rounds);
+        return out;
+      });
 }
 
 }  // namespace tb

@@ -46,12 +46,11 @@
 // Leaf area = sum over facets of their kept triangles' areas. A facet of
 // fewer than 3 points, or collinear once projected, adds nothing.
 //
-// Defaults: the paper's K = 150, r = 0.067 m (Maranta; 0.060 m is its
-// Dieffenbachia value, III-D-3), theta = 23 deg, sigma1 = 0.025 m, lambda =
-// 3.0. The paper sets r at least five average point spacings. One
-// disagreement inside the paper: II-G-1's overview says each facet's area
-// is "the projected 2-D area computed by GPT", its step c a 2-D Delaunay
-// triangulation; we follow step c (also what Fig. 7 shows).
+// Defaults: the paper's (III-D-3; r is its Maranta value). The paper sets
+// r at least five average point spacings. One disagreement inside the
+// paper: II-G-1's overview says each facet's area is "the projected 2-D
+// area computed by GPT", its step c a 2-D Delaunay triangulation; we follow
+// step c (also what Fig. 7 shows).
 //
 // What it measures: the sum of the facets' projected areas, each facet's
 // shadow on its own mean plane. On a curved surface each facet's shadow is
@@ -62,7 +61,8 @@
 // spacing; lambda = 3 also drops interior triangles of a random sample whose
 // Delaunay edges exceed 3 x the median (lambda 2: -27 %, 5: -2.1 %, 10:
 // -1.5 %). So it always reads low. Measured on the 14 x 7 cm ellipse
-// (area_exact_test.cpp, area_sweep_test.cpp; 2-4 facets at r = 0.067 m):
+// (tests/methods/area/leaf_exact_sweep_test.cpp, facet_delaunay_test.cpp
+// and leaf_noise_density_sweep_test.cpp; 2-4 facets at r = 0.067 m):
 // flat -4.7 % at 4000 points, -2.8 % at 20 000, -1.9 % at 50 000; bent R =
 // 0.12 m -6.2, -3.8, -2.7 %; 0.5 mm noise within 1 % of the clean values
 // (it projects away); a spherical cap (h / R = 0.2, 7 facets) -6.1 %,
@@ -78,21 +78,8 @@
 // Preconditions: at least 3 points, not all coincident, not collinear.
 // Deterministic (parallel steps are per point or per facet, summed in
 // order). Cost: K nearest neighbours of every point (O(n K) after the k-d
-// tree) dominates; see COST below (paper: 11.4 s per leaf).
-// COST (tests/bench/area_leaf_bench.cpp, Release build at -O2; a 20 x 8 cm
-// leaf bent on R = 0.2 m, 0.5 mm noise; 2 cores shared with other sessions
-// at load 2-4, so wall times are good to about +-30 %; each beside its
-// comparison from the same run):
-//   area.facet_delaunay    10k 60 ms, 50k 0.29 s (0.36 s at a higher load;
-//                          the target is under 1 s, the paper 11.4 s), 100k
-//                          0.63 s, 1M 13.8 s wall (9.6 s CPU: the K = 150
-//                          ball queries over 1M points miss cache; 30 %
-//                          less since each query starts from the last one's
-//                          radius)
-//   one CGAL 2-D Delaunay of all the PCA-projected points with its area:
-//   5.8 ms, 34 ms, 73 ms, 1.45 s: the method costs 8-10x one Delaunay,
-//   80 % of it the K-neighbour features (perf), the growth, k-means and
-//   per-facet Delaunay the rest.
+// tree) dominates, then the growth, the k-means and the per-facet Delaunay
+// (O(m log m) per facet of m points); the paper reports 11.4 s per leaf.
 #pragma once
 
 #include <cstddef>
@@ -105,14 +92,15 @@
 namespace tb {
 
 struct FacetDelaunayOptions {
-  int neighbours = 150;             // K, neighbours of the PCA features; [3, 1000] (III-D-3)
-  double facet_radius = 0.067;      // r, m; [1e-5, 10] (III-D-3: Maranta 0.067, Dieffenbachia 0.060)
-  double normal_angle_deg = 23.0;   // theta, deg; (0, 90] (III-D-3 after [51])
-  double plane_distance = 0.025;    // sigma1, m; [1e-6, 10] (III-D-3 after [51])
-  double lambda = 3.0;              // triangles with a side >= lambda x s_median dropped; [1, 1000] (II-G-1d, III-D-3)
-  int pca_iterations = 3;           // passes of the trimmed PCA; [1, 10] (ours)
-  int kmeans_iterations = 5;        // rounds of local k-means; [0, 100] (ours)
-  int growth_neighbours = 10;       // neighbours whose facets a point may move to; [1, 100] (ours)
+  int neighbours = 150;            // K
+  double facet_radius = 0.067;     // r, m
+  double normal_angle_deg = 23.0;  // theta
+  double plane_distance = 0.025;   // sigma1, m
+  double lambda = 3.0;             // lambda
+  int pca_iterations = 3;
+  int kmeans_iterations = 5;
+  int growth_neighbours = 10;
+  [[nodiscard]] static const OptionTable<FacetDelaunayOptions>& table();
 };
 
 struct FacetInfo {
@@ -133,14 +121,15 @@ struct FacetDelaunayResult {
   int kmeans_rounds = 0;                   // rounds run (fewer than asked when nothing moved)
 };
 
-// Throws tb::Error naming area.facet_delaunay on the preconditions above and
-// on options out of range.
+// Throws tb::Error on options out of range and on the preconditions above
+// (naming area.facet_delaunay).
 [[nodiscard]] FacetDelaunayResult area_facet_delaunay(const PointCloud& leaf, const FacetDelaunayOptions& options = {});
 
 // Rodrigues' rotation (mvs-ornamentals eq. 2-4) that turns the unit vector
 // p onto the unit vector q.
 [[nodiscard]] Eigen::Matrix3d rodrigues_rotation(const Vec3& p, const Vec3& q);
 
-void register_area_facet_delaunay(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method area_facet_delaunay_method();
 
 }  // namespace tb

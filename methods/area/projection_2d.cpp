@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "methods/area/area_support.hpp"
 #include "methods/common/pca.hpp"
+#include "methods/common/sampling_spacing.hpp"
 
 namespace tb {
 namespace {
@@ -27,27 +27,22 @@ using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Dt = CGAL::Delaunay_triangulation_2<K, Tds>;
 using Point2 = K::Point_2;
 
-const OptionBinder<Projection2dOptions>& binder() {
-  static const OptionBinder<Projection2dOptions> b = [] {
-    OptionBinder<Projection2dOptions> o;
-    o.option("alpha_radius", &Projection2dOptions::alpha_radius, 0.0, 10.0, "m",
-             "radius of the alpha disc of the outline; 0 = alpha_spacings x the projected sampling spacing",
-             "ours: the paper's ref. [14] outline is not specified")
-        .option("alpha_spacings", &Projection2dOptions::alpha_spacings, 0.5, 1000.0, "",
-                "alpha radius in sampling spacings when alpha_radius = 0",
-                "ours: above the largest empty disc of a random sample (~2 spacings); AreaAlphaSweep");
-    return o;
-  }();
-  return b;
-}
-
 }  // namespace
 
+const OptionTable<Projection2dOptions>& Projection2dOptions::table() {
+  using O = Projection2dOptions;
+  static const auto t = OptionTable<O>()
+      .option("alpha_radius", &O::alpha_radius, Range::closed(0.0, 10.0), "m",
+              "radius of the alpha disc of the outline; 0 = alpha_spacings x the projected sampling spacing",
+              "ours: the paper's ref. [14] outline is not specified")
+      .option("alpha_spacings", &O::alpha_spacings, Range::closed(0.5, 1000.0), "",
+              "alpha radius in sampling spacings when alpha_radius = 0",
+              "ours: above the largest empty disc of a random sample (~2 spacings); AreaAlphaSweep");
+  return t;
+}
+
 Projection2dResult area_projection_2d(const PointCloud& leaf, const Projection2dOptions& o) {
-  if (!std::isfinite(o.alpha_radius) || o.alpha_radius < 0.0 || o.alpha_radius > 10.0)
-    fail(fmt::format("{}: alpha_radius must be in [0, 10] m, got {}", kId, o.alpha_radius));
-  if (!std::isfinite(o.alpha_spacings) || o.alpha_spacings < 0.5 || o.alpha_spacings > 1000.0)
-    fail(fmt::format("{}: alpha_spacings must be in [0.5, 1000], got {}", kId, o.alpha_spacings));
+  Projection2dOptions::table().check(o);
   const PcaFrame frame = pca_frame(leaf.points, kId);
   Projection2dResult r;
   r.normal = frame.axis(2);
@@ -70,8 +65,8 @@ Projection2dResult area_projection_2d(const PointCloud& leaf, const Projection2d
   // Delaunay triangles whose circumradius is at most the alpha radius, the
   // classification CGAL::Alpha_shape_2 makes in REGULARIZED mode (a face's
   // alpha is its squared circumradius). Classified directly: Alpha_shape_2
-  // also builds the whole alpha spectrum in ordered maps, which cost 30x the
-  // triangulation at 100k points (tests/bench/area_leaf_bench.cpp).
+  // also builds the whole alpha spectrum in ordered maps, which this method
+  // does not use (tests/bench/area_leaf_bench.cpp compares the two).
   Dt dt(pts.begin(), pts.end());
   const double alpha2 = r.alpha_radius * r.alpha_radius;
   for (auto f = dt.all_faces_begin(); f != dt.all_faces_end(); ++f) f->info() = 0;
@@ -101,29 +96,28 @@ Projection2dResult area_projection_2d(const PointCloud& leaf, const Projection2d
   }
   r.leaf_area = CGAL::to_double(twice_area) / 2.0;
   if (!(r.leaf_area > 0.0))
-    fail(fmt::format("{}: the alpha shape of radius {:.3g} m encloses no area (sampling spacing {:.3g} m)", kId,
+    fail(fmt::format("the alpha shape of radius {:.3g} m encloses no area (sampling spacing {:.3g} m)",
                      r.alpha_radius, r.spacing));
   return r;
 }
 
-void register_area_projection_2d(MethodCatalogue& registry) {
-  Method m;
-  m.id = kId;
-  m.level = Level::Leaf;
-  m.traits = {Trait::LeafArea};
-  m.citation = {"mvs-ornamentals", "II-G-1 (its ref. [14]), Table I"};
-  m.summary = "area of the 2-D alpha-shape outline on the plane perpendicular to the mean normal (under-estimates "
-              "curved leaves; immune to noise and to two-layer scans)";
-  m.options = binder().specs();
-  m.measure = [](const Sample& s, const MethodCall& call) {
-    const auto r = area_projection_2d(s.cloud, binder().apply(kId, call.settings));
-    Measurement out;
-    out.values[Trait::LeafArea] = r.leaf_area;
-    out.notes.push_back(fmt::format("outline: alpha radius {:.3g} mm, {} edges, perimeter {:.4g} m",
-                                    r.alpha_radius * 1e3, r.outline_edges, r.outline_perimeter));
-    return out;
-  };
-  registry.add(std::move(m));
+Method area_projection_2d_method() {
+  return make_method<Projection2dOptions>(
+      {.id = kId,
+       .level = Level::Leaf,
+       .traits = {Trait::LeafArea},
+       .citation = {"mvs-ornamentals", "II-G-1 (its ref. [14]), Table I"},
+       .summary = "area of the 2-D alpha-shape outline on the plane perpendicular to the mean normal "
+                  "(under-estimates curved leaves; immune to noise and to two-layer scans)"},
+      [](const Sample& s, const Projection2dOptions& o) {
+        const auto r = area_projection_2d(s.cloud, o);
+        Measurement out;
+        out.values[Trait::LeafArea] = r.leaf_area;
+        out.details["alpha_radius_m"] = r.alpha_radius;
+        out.details["outline_edges"] = static_cast<double>(r.outline_edges);
+        out.details["outline_perimeter_m"] = r.outline_perimeter;
+        return out;
+      });
 }
 
 }  // namespace tb

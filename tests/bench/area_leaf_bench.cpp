@@ -34,8 +34,8 @@
 #include <numbers>
 #include <vector>
 
-#include "methods/area/area_support.hpp"
-#include "methods/area/boundary_edges.hpp"
+#include "methods/common/sampling_spacing.hpp"
+#include "methods/perimeter/boundary_edges.hpp"
 #include "methods/area/boundary_polygon.hpp"
 #include "methods/area/facet_delaunay.hpp"
 #include "methods/area/gpt_mesh.hpp"

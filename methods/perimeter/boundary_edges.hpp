@@ -2,8 +2,9 @@
 // edges that belong to one triangle only (corn-kinect, "Measurement of leaf
 // circumference and area", Fig. 14-15: the sides d1..d4 of the boundary
 // triangles that no other triangle shares), on the mesh of area.gpt_mesh
-// (gpt_mesh.hpp: the same options and defaults, down-sampling and MLS
-// smoothing included, as corn-kinect simplified its cloud before meshing).
+// (methods/common/greedy_projection_mesh.hpp: the same options and
+// defaults, down-sampling and MLS smoothing included, as corn-kinect
+// simplified its cloud before meshing).
 //
 // The edges are counted on GPT's face list as given: an edge that exactly
 // one triangle has is boundary (GPT occasionally emits a duplicate triangle
@@ -25,7 +26,8 @@
 // What it measures: the length of the polyline through the outermost mesh
 // vertices, which zigzags between them (longer) and cuts the margin's
 // curvature (shorter), plus the rims of GPT's holes. Measured on the
-// 14 x 7 cm ellipse (perimeter 0.339 m; area_sweep_test.cpp): clean -0.5 %
+// 14 x 7 cm ellipse (perimeter 0.339 m;
+// tests/methods/area/leaf_noise_density_sweep_test.cpp): clean -0.5 %
 // at 4000 points, +1.7 % at 20 000, +2.1 % at 50 000; 0.5 mm noise +0.3,
 // +2.2, +4.8 %; bent R = 0.12 m the same within 3 %: within 6 % everywhere,
 // growing with density as GPT leaves more small holes. Without the
@@ -37,24 +39,16 @@
 // merges them, one margin (+1.1 %); raw, GPT meshes two interleaved layers
 // and their rims.
 //
-// Preconditions: those of area.gpt_mesh. Deterministic. Cost: the GPT mesh
-// (gpt_mesh.hpp); the boundary pass itself is ~3 % of it (COST below).
-// COST (tests/bench/area_leaf_bench.cpp, Release build at -O2; a 20 x 8 cm
-// leaf bent on R = 0.2 m, 0.5 mm noise; 2 cores shared with other sessions
-// at load 2-4, so wall times are good to about +-30 %; each beside its
-// comparison from the same run):
-//   perimeter.boundary_edges  10k 153 ms, 100k 1.9 s, 1M 22 s (the GPT mesh)
-//   its boundary pass (mesh_boundary) on 6k / 64k / 634k faces: 4.9 ms,
-//   54 ms, 0.62 s; a std::map edge count on the same meshes: 2.6 ms, 49 ms,
-//   0.56 s: the sorted-key count plus the OpenMesh loops costs what the map
-//   count alone does at 100k and 1M (1.9x at 10k).
+// Preconditions: those of area.gpt_mesh. Deterministic. Cost: the GPT
+// mesh's; the boundary pass is O(F log F) in the faces (a sort of the edge
+// keys) plus the half-edge mesh.
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
 #include "core/sample.hpp"
-#include "methods/area/gpt_mesh.hpp"
+#include "methods/common/greedy_projection_mesh.hpp"
 #include "methods/method.hpp"
 
 namespace tb {
@@ -79,8 +73,11 @@ struct BoundaryEdgesResult {
   GptMeshResult gpt;            // the mesh it was measured on
 };
 
+// Throws tb::Error on options out of range, and naming
+// perimeter.boundary_edges on the mesh's preconditions.
 [[nodiscard]] BoundaryEdgesResult perimeter_boundary_edges(const PointCloud& leaf, const GptMeshOptions& options = {});
 
-void register_perimeter_boundary_edges(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method perimeter_boundary_edges_method();
 
 }  // namespace tb

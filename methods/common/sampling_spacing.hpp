@@ -1,10 +1,10 @@
-// Small pieces the leaf-area methods share (methods/area/*): the sampling
-// spacing of a cloud, from which the methods scale their neighbourhoods and
-// outlines when the paper gives no absolute value, and the triangle area by
-// Heron's formula (corn-kinect eq. 3), in its numerically stable form.
-// No PCL or CGAL here: this header is included by every area method.
+// The sampling spacing of a surface sample: the scale from which the leaf
+// area methods (area.gpt_mesh, area.projection_2d, area.facet_delaunay,
+// perimeter.boundary_edges) derive their neighbourhoods and outlines when
+// the paper gives no absolute value. No PCL or CGAL here.
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <string>
 
@@ -25,15 +25,5 @@ namespace tb {
 // O(n log n) (one k-d tree), plus `probes` queries.
 [[nodiscard]] double sampling_spacing(std::span<const Vec3> points, const std::string& method,
                                       std::size_t probes = 4096);
-
-// Area of the triangle with sides a, b, c by Heron's formula (corn-kinect
-// eq. 3: sqrt(p (p - a)(p - b)(p - c)), p the half perimeter), evaluated in
-// Kahan's ordering (sides sorted a >= b >= c, brackets kept): the same value
-// without the cancellation that makes the plain form return 0 or NaN on
-// slivers. Sides that violate the triangle inequality by rounding give 0.
-[[nodiscard]] double heron_area(double a, double b, double c) noexcept;
-
-// heron_area of the triangle (p, q, r).
-[[nodiscard]] double heron_area(const Vec3& p, const Vec3& q, const Vec3& r) noexcept;
 
 }  // namespace tb

@@ -1,14 +1,13 @@
 // perimeter.boundary_edges: boundary edges and loops of the GPT mesh through
-// OpenMesh's half-edge structure (see boundary_edges.hpp). The only area
-// source that includes OpenMesh.
-#include "methods/area/boundary_edges.hpp"
+// OpenMesh's half-edge structure (see boundary_edges.hpp). The only source
+// of the leaf methods that includes OpenMesh.
+#include "methods/perimeter/boundary_edges.hpp"
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <fmt/format.h>
 #include <functional>
 #include <vector>
 
@@ -198,29 +197,24 @@ BoundaryEdgesResult perimeter_boundary_edges(const PointCloud& leaf, const GptMe
   return r;
 }
 
-void register_perimeter_boundary_edges(MethodCatalogue& registry) {
-  static const OptionBinder<GptMeshOptions> binder = [] {
-    OptionBinder<GptMeshOptions> b;
-    bind_gpt_options(b);
-    return b;
-  }();
-  Method m;
-  m.id = kId;
-  m.level = Level::Leaf;
-  m.traits = {Trait::LeafPerimeter};
-  m.citation = {"corn-kinect", "leaf circumference, Fig. 14-15 (mesh of area.gpt_mesh)"};
-  m.summary = "total length of the GPT mesh's edges in one triangle only (margin zigzag plus hole rims)";
-  m.options = binder.specs();
-  m.measure = [](const Sample& s, const MethodCall& call) {
-    const auto r = perimeter_boundary_edges(s.cloud, binder.apply(kId, call.settings));
-    Measurement out;
-    out.values[Trait::LeafPerimeter] = r.leaf_perimeter;
-    out.notes.push_back(fmt::format("boundary: {} loops, margin {:.4g} m, hole rims {:.4g} m, {} faces rejected",
-                                    r.boundary.loop_lengths.size(), r.boundary.margin_length, r.boundary.hole_length,
-                                    r.boundary.rejected_faces));
-    return out;
-  };
-  registry.add(std::move(m));
+Method perimeter_boundary_edges_method() {
+  return make_method<GptMeshOptions>(
+      {.id = kId,
+       .level = Level::Leaf,
+       .traits = {Trait::LeafPerimeter},
+       .citation = {"corn-kinect", "leaf circumference, Fig. 14-15 (mesh of area.gpt_mesh)"},
+       .summary = "total length of the GPT mesh's edges in one triangle only (margin zigzag plus hole rims)"},
+      [](const Sample& s, const GptMeshOptions& o) {
+        const auto r = perimeter_boundary_edges(s.cloud, o);
+        Measurement out;
+        out.values[Trait::LeafPerimeter] = r.leaf_perimeter;
+        out.details["boundary_loops"] = static_cast<double>(r.boundary.loop_lengths.size());
+        out.details["margin_m"] = r.boundary.margin_length;
+        out.details["hole_rims_m"] = r.boundary.hole_length;
+        out.details["rejected_faces"] = static_cast<double>(r.boundary.rejected_faces);
+        r.gpt.add_details(out.details);
+        return out;
+      });
 }
 
 }  // namespace tb

@@ -1,11 +1,15 @@
-// Leaf area and perimeter methods (methods/area/*) on cases with analytic
-// answers: hand meshes and grids where the result is exact, random samples
-// of a flat disk and ellipse (pi a b, 4 a E(e)), an ellipse bent
-// developably (area kept; its shadow 2 pi a b J1(k) / k, k = a / R), a
-// spherical cap (2 pi R h; its shadow pi (2 R h - h^2)) and a leaf scanned
-// from both sides (two layers 0.3 mm apart: the trait is one-sided).
-// Degenerate inputs and bad options must throw tb::Error naming the method.
-// The sweeps over noise, density and parameters are in area_sweep_test.cpp.
+// The leaf area and perimeter methods side by side (area.gpt_mesh,
+// perimeter.boundary_edges, area.projection_2d, area.facet_delaunay,
+// area.boundary_polygon) on cases with analytic answers: grids where the
+// result is exact, random samples of a flat disk and ellipse (pi a b,
+// 4 a E(e)), an ellipse bent developably (area kept; its shadow
+// 2 pi a b J1(k) / k, k = a / R), a spherical cap (2 pi R h; its shadow
+// pi (2 R h - h^2)) and a leaf scanned from both sides (two layers 0.3 mm
+// apart: the trait is one-sided). Degenerate inputs throw tb::Error, and
+// the harness names the method. Each method's own cases are in its test
+// (gpt_mesh_test.cpp, projection_2d_test.cpp, facet_delaunay_test.cpp,
+// tests/methods/perimeter/boundary_edges_test.cpp); the sweeps over noise
+// and density in leaf_noise_density_sweep_test.cpp.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -16,81 +20,23 @@
 #include <string>
 #include <vector>
 
-#include "core/random.hpp"
-#include "methods/area/area_support.hpp"
-#include "methods/area/boundary_edges.hpp"
+#include "harness/run.hpp"
 #include "methods/area/boundary_polygon.hpp"
 #include "methods/area/facet_delaunay.hpp"
 #include "methods/area/gpt_mesh.hpp"
 #include "methods/area/projection_2d.hpp"
 #include "methods/lw/boundary_polygon.hpp"
+#include "methods/perimeter/boundary_edges.hpp"
+#include "support/area_shapes.hpp"
 #include "support/errors.hpp"
 #include "synthetic/analytic_leaf.hpp"
 
 using namespace tb;
-using tb::test::message_of;
+using namespace tb::test;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-// A tilt and turn that no method can lean on.
-Eigen::Matrix3d tilt() { return Eigen::AngleAxisd(0.7, Vec3(1, -2, 0.5).normalized()).toRotationMatrix(); }
-
-// A regular grid of nx x ny points, pitch h, tilted and moved.
-PointCloud grid(int nx, int ny, double h) {
-  PointCloud c;
-  const Eigen::Matrix3d rot = tilt();
-  for (int i = 0; i < nx; ++i)
-    for (int j = 0; j < ny; ++j) c.points.push_back(rot * Vec3(i * h, j * h, 0) + Vec3(0.3, -0.2, 1.1));
-  return c;
-}
-
-EllipseLeafSpec ellipse_spec(double a, double b, double R, std::size_t n, std::uint64_t seed = 1) {
-  EllipseLeafSpec e;
-  e.semi_length = a;
-  e.semi_width = b;
-  e.bend_radius = R;
-  e.inclination_deg = 30;
-  e.azimuth_deg = 20;
-  e.points = n;
-  e.seed = seed;
-  return e;
-}
-
-// The unit normal of a flat ellipse_spec leaf (analytic_leaf.cpp's rotation).
-Vec3 spec_normal(const EllipseLeafSpec& e) {
-  return (Eigen::AngleAxisd(e.azimuth_deg * kPi / 180, Vec3::UnitZ()) *
-          Eigen::AngleAxisd(e.inclination_deg * kPi / 180, Vec3::UnitY()) * Vec3::UnitZ());
-}
-
-// Two layers of the same leaf `gap` apart along its normal, independently
-// sampled: a leaf scanned from both sides (tissue thickness or multi-view
-// registration error). Bent leaves get the parallel surface (radius R - gap
-// about the same axis).
-PointCloud two_layers(const EllipseLeafSpec& e, double gap) {
-  PointCloud c = make_ellipse_leaf(e, "front").cloud;
-  EllipseLeafSpec back = e;
-  back.seed = e.seed + 1000;
-  back.centre = e.centre + gap * spec_normal(e);
-  if (std::isfinite(e.bend_radius)) back.bend_radius = e.bend_radius - gap;
-  const auto other = make_ellipse_leaf(back, "back").cloud.points;
-  c.points.insert(c.points.end(), other.begin(), other.end());
-  return c;
-}
-
-// n points uniform by area on a spherical cap of sphere radius R and height
-// h (Archimedes: z uniform), tilted.
-PointCloud spherical_cap(double R, double h, std::size_t n, std::uint64_t seed) {
-  Rng rng(seed);
-  PointCloud c;
-  const Eigen::Matrix3d rot = tilt();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double z = rng.uniform(R - h, R), phi = rng.uniform(0.0, 2 * kPi), rho = std::sqrt(R * R - z * z);
-    c.points.push_back(rot * Vec3(rho * std::cos(phi), rho * std::sin(phi), z));
-  }
-  return c;
-}
 
 GptMeshOptions raw_gpt() {
   GptMeshOptions o;
@@ -99,92 +45,7 @@ GptMeshOptions raw_gpt() {
   return o;
 }
 
-double rel(double value, double truth) { return value / truth - 1.0; }
-
 }  // namespace
-
-// --- building blocks ------------------------------------------------------
-
-TEST(AreaExact, HeronIsStableOnSlivers) {
-  EXPECT_DOUBLE_EQ(heron_area(3, 4, 5), 6.0);
-  EXPECT_DOUBLE_EQ(heron_area(5, 3, 4), 6.0);
-  // A needle with exactly representable sides 1, 1/2 + 2^-40, 1/2 (height
-  // ~1e-6): the half-perimeter sum rounds in the plain form, not in
-  // Kahan's. Reference in long double.
-  const double b = 0.5 + std::ldexp(1.0, -40);
-  const long double hp = (1.0L + b + 0.5L) / 2;
-  const long double ref = std::sqrt(hp * (hp - 1.0L) * (hp - b) * (hp - 0.5L));
-  EXPECT_NEAR(heron_area(1.0, b, 0.5), static_cast<double>(ref), 1e-12 * static_cast<double>(ref));
-  // From points, the sides' own rounding (eps a^2 / h relative) is the limit.
-  EXPECT_NEAR(heron_area(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1e-3, 0)), 0.5e-3, 1e-10 * 0.5e-3);
-  EXPECT_EQ(heron_area(1, 1, 2.0000001), 0.0);  // violates the triangle inequality
-  const Vec3 p(0.1, 0.2, 0.3), q(0.4, -0.1, 0.2), r(-0.2, 0.3, 0.5);
-  EXPECT_NEAR(heron_area(p, q, r), 0.5 * (q - p).cross(r - p).norm(), 1e-15);
-}
-
-TEST(AreaExact, RodriguesTurnsTheNormalOntoZ) {
-  Rng rng(3);
-  for (int k = 0; k < 20; ++k) {
-    const Vec3 p = Vec3(rng.normal(0, 1), rng.normal(0, 1), rng.normal(0, 1)).normalized();
-    const Eigen::Matrix3d R = rodrigues_rotation(p, Vec3::UnitZ());
-    EXPECT_LT((R * p - Vec3::UnitZ()).norm(), 1e-12);
-    EXPECT_LT((R * R.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-12);
-    EXPECT_NEAR(R.determinant(), 1.0, 1e-12);
-  }
-  EXPECT_LT((rodrigues_rotation(Vec3::UnitZ(), Vec3::UnitZ()) - Eigen::Matrix3d::Identity()).norm(), 1e-15);
-  const Eigen::Matrix3d half = rodrigues_rotation(-Vec3::UnitZ(), Vec3::UnitZ());
-  EXPECT_LT((half * -Vec3::UnitZ() - Vec3::UnitZ()).norm(), 1e-12);
-  EXPECT_NEAR(half.determinant(), 1.0, 1e-12);
-}
-
-// The density estimate behind every spacing-scaled default: a square grid
-// of pitch h has its 8th neighbour at sqrt(2) h, so s = h sqrt(pi / 4).
-TEST(AreaExact, SamplingSpacingOfAGrid) {
-  const double h = 0.001;
-  EXPECT_NEAR(sampling_spacing(grid(40, 30, h).points, "t"), h * std::sqrt(kPi / 4), 1e-12);
-}
-
-// Boundary edges and loops of hand meshes: corn-kinect's perimeter counts
-// the rim of a hole too.
-TEST(AreaExact, MeshBoundaryCountsMarginAndHoleRims) {
-  TriangleMesh m;
-  // 4 x 4 vertices, unit squares, the middle square left open.
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) m.vertices.emplace_back(i, j, 0);
-  const auto v = [](int i, int j) { return static_cast<std::int32_t>(j * 4 + i); };
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) {
-      if (i == 1 && j == 1) continue;
-      // Alternate orientations: the half-edge mesh must re-orient them.
-      if ((i + j) % 2 == 0) {
-        m.faces.push_back({v(i, j), v(i + 1, j), v(i + 1, j + 1)});
-        m.faces.push_back({v(i, j), v(i + 1, j + 1), v(i, j + 1)});
-      } else {
-        m.faces.push_back({v(i, j), v(i + 1, j + 1), v(i + 1, j)});
-        m.faces.push_back({v(i, j), v(i, j + 1), v(i + 1, j + 1)});
-      }
-    }
-  const MeshBoundary b = mesh_boundary(m);
-  EXPECT_DOUBLE_EQ(b.length, 16.0);  // margin 12 + hole rim 4
-  EXPECT_EQ(b.boundary_edges, 16u);
-  ASSERT_EQ(b.loop_lengths.size(), 2u);
-  EXPECT_DOUBLE_EQ(b.margin_length, 12.0);
-  EXPECT_DOUBLE_EQ(b.hole_length, 4.0);
-  EXPECT_EQ(b.rejected_faces, 0u);
-  EXPECT_EQ(b.nonmanifold_edges, 0u);
-
-  // A third triangle on an edge (non-manifold) and a duplicate: neither
-  // edge is boundary; the faces OpenMesh cannot take are counted.
-  TriangleMesh fan;
-  fan.vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}};
-  fan.faces = {{0, 1, 2}, {0, 3, 1}, {0, 1, 4}, {0, 1, 2}};
-  const MeshBoundary f = mesh_boundary(fan);
-  EXPECT_EQ(f.nonmanifold_edges, 1u);  // edge 0-1 in four faces
-  EXPECT_GE(f.rejected_faces, 1u);
-  // Boundary: 1-2, 2-0 are in two faces (the duplicate); 0-3, 3-1, 1-4, 4-0 in one.
-  EXPECT_EQ(f.boundary_edges, 4u);
-  EXPECT_NEAR(f.length, 2 * (1 + std::sqrt(2.0)), 1e-12);
-}
 
 // --- exact point sets -----------------------------------------------------
 
@@ -418,10 +279,18 @@ TEST(AreaExact, DegenerateInputsThrowNamingTheMethod) {
   two.points = {{0, 0, 0}, {0.01, 0, 0}};
   for (int i = 0; i < 100; ++i) collinear.points.emplace_back(0.001 * i, 0.002 * i, -0.0005 * i);
   coincident.points.assign(50, Vec3(0.1, 0.2, 0.3));
+  // The free function's message names the method (the shared PCA frame is
+  // told whose it is), and so does what a user reads: run_one, the
+  // harness's call of the catalogue entry.
   for (const auto& m : every_method()) {
     for (const PointCloud* c : {&empty, &two, &collinear, &coincident}) {
       const std::string msg = message_of([&] { m.run(*c); });
       EXPECT_TRUE(names(msg, m.id)) << m.id << " on " << c->size() << " points: " << msg;
+      Sample s;
+      s.cloud = *c;
+      const MethodOutcome run = run_one(builtin_methods().get(m.id), s, {});
+      EXPECT_FALSE(run.ok) << m.id;
+      EXPECT_TRUE(names(run.error, m.id)) << m.id << " on " << c->size() << " points: " << run.error;
     }
   }
   // Too few for a spacing estimate (GPT, projection without a radius).
@@ -440,38 +309,10 @@ TEST(AreaExact, DegenerateInputsThrowNamingTheMethod) {
             "area.gpt_mesh: voxel down-sampling (0.5 m) left 1 of 400 points, fewer than 9");
 }
 
-TEST(AreaExact, BadOptionsThrowNamingTheMethodAndValue) {
+// area.boundary_polygon's options are lw.boundary_polygon's
+// (methods/lw/boundary_polygon.hpp).
+TEST(AreaExact, BoundaryPolygonBadOptionsThrowNamingTheMethodAndValue) {
   const PointCloud c = grid(21, 11, 0.001);
-  GptMeshOptions g;
-  g.mu = 0.5;
-  EXPECT_EQ(message_of([&] { (void)area_gpt_mesh(c, g); }), "area.gpt_mesh: mu must be in [1, 100], got 0.5");
-  EXPECT_EQ(message_of([&] { (void)perimeter_boundary_edges(c, g); }),
-            "perimeter.boundary_edges: mu must be in [1, 100], got 0.5");
-  g = {};
-  g.max_neighbours = 5;
-  EXPECT_EQ(message_of([&] { (void)area_gpt_mesh(c, g); }),
-            "area.gpt_mesh: max_neighbours must be in [10, 2000], got 5");
-  g = {};
-  g.mls_spacings = -1;
-  EXPECT_EQ(message_of([&] { (void)area_gpt_mesh(c, g); }), "area.gpt_mesh: mls_spacings must be in [0, 100], got -1");
-  Projection2dOptions p;
-  p.alpha_spacings = 0.1;
-  EXPECT_EQ(message_of([&] { (void)area_projection_2d(c, p); }),
-            "area.projection_2d: alpha_spacings must be in [0.5, 1000], got 0.1");
-  p = {};
-  p.alpha_radius = std::nan("");
-  EXPECT_EQ(message_of([&] { (void)area_projection_2d(c, p); }),
-            "area.projection_2d: alpha_radius must be in [0, 10] m, got nan");
-  FacetDelaunayOptions f;
-  f.lambda = 0.5;
-  EXPECT_EQ(message_of([&] { (void)area_facet_delaunay(c, f); }),
-            "area.facet_delaunay: lambda must be in [1, 1000], got 0.5");
-  f = {};
-  f.neighbours = 2;
-  EXPECT_TRUE(names(message_of([&] { (void)area_facet_delaunay(c, f); }), "area.facet_delaunay"));
-  f = {};
-  f.normal_angle_deg = 0;
-  EXPECT_TRUE(names(message_of([&] { (void)area_facet_delaunay(c, f); }), "area.facet_delaunay"));
   BoundaryPolygonOptions b;
   b.strip_width = 0;
   EXPECT_EQ(message_of([&] { (void)area_boundary_polygon(c, b); }),
