@@ -8,10 +8,15 @@
 #include "methods/angle/pca_normal.hpp"
 #include "methods/area/facet_delaunay.hpp"
 #include "methods/area/gpt_mesh.hpp"
+#include "methods/area/mesh_total.hpp"
+#include "methods/area/projected_grid.hpp"
 #include "methods/area/projection_2d.hpp"
 #include "methods/lw/pca_box.hpp"
 #include "methods/method.hpp"
 #include "methods/perimeter/boundary_edges.hpp"
+#include "methods/volume/alpha_shape.hpp"
+#include "methods/volume/convex_hull.hpp"
+#include "methods/volume/tetra_grid.hpp"
 
 namespace tb {
 
@@ -19,7 +24,6 @@ namespace tb {
 void register_lw_plane_methods(MethodCatalogue& catalogue);
 void register_lw_geodesic_methods(MethodCatalogue& catalogue);
 void register_area_boundary_polygon(MethodCatalogue& catalogue);
-void register_area_plant_methods(MethodCatalogue& catalogue);
 void register_height_methods(MethodCatalogue& catalogue);
 void register_corn_methods(MethodCatalogue& catalogue);
 
@@ -35,7 +39,11 @@ const MethodCatalogue& builtin_methods() {
     c.add(area_projection_2d_method());
     c.add(area_facet_delaunay_method());
     register_area_boundary_polygon(c);
-    register_area_plant_methods(c);
+    c.add(area_mesh_total_method());
+    c.add(area_projected_grid_method());
+    c.add(volume_tetra_grid_method());
+    c.add(volume_convex_hull_method());
+    c.add(volume_alpha_shape_method());
     register_height_methods(c);
     register_corn_methods(c);
     return c;

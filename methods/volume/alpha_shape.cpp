@@ -1,3 +1,5 @@
+// volume.alpha_shape: CGAL's regularized 3-D alpha shape and the volume of
+// its interior tetrahedra (see alpha_shape.hpp).
 #include "methods/volume/alpha_shape.hpp"
 
 #include <CGAL/Alpha_shape_3.h>
@@ -11,7 +13,6 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "methods/volume/plant_points.hpp"
 
 namespace tb {
 namespace {
@@ -24,11 +25,11 @@ using Dt = CGAL::Delaunay_triangulation_3<K, Tds>;
 using Shape = CGAL::Alpha_shape_3<Dt>;
 
 std::vector<K::Point_3> to_points(std::span<const Vec3> points) {
-  if (points.size() < 4) fail(fmt::format("{}: need at least 4 points, got {}", kId, points.size()));
+  if (points.size() < 4) fail(fmt::format("need at least 4 points, got {}", points.size()));
   std::vector<K::Point_3> pts;
   pts.reserve(points.size());
   for (const auto& p : points) {
-    if (!p.allFinite()) fail(fmt::format("{}: a point is not finite ({}, {}, {})", kId, p.x(), p.y(), p.z()));
+    if (!p.allFinite()) fail(fmt::format("a point is not finite ({}, {}, {})", p.x(), p.y(), p.z()));
     pts.emplace_back(p.x(), p.y(), p.z());
   }
   return pts;
@@ -36,7 +37,7 @@ std::vector<K::Point_3> to_points(std::span<const Vec3> points) {
 
 void check_dimension(const Shape& as, std::size_t n) {
   if (as.dimension() < 3)
-    fail(fmt::format("{}: the {} points are {}: no tetrahedron has volume", kId, n,
+    fail(fmt::format("the {} points are {}: no tetrahedron has volume", n,
                      as.dimension() == 2 ? "coplanar" : "collinear"));
 }
 
@@ -54,9 +55,19 @@ double interior_volume(const Shape& as, Shape::NT alpha_sq, std::size_t* cells) 
 }
 }  // namespace
 
+const OptionTable<AlphaShapeOptions>& AlphaShapeOptions::table() {
+  using O = AlphaShapeOptions;
+  static const auto t = OptionTable<O>()
+      .option("alpha", &O::alpha, Range::closed(0, 100), "m",
+              "radius of the alpha ball (CGAL's alpha is its square); 0: CGAL's optimal alpha for one solid",
+              "ours: a baseline, not in the papers; 0.02 m is above the gaps between a lettuce's neighbouring "
+              "leaves (mm to cm) and well below the rosette's 10-40 cm (the alpha sweep in the tests)")
+      .include(PlantPointOptions::table());
+  return t;
+}
+
 AlphaShapeResult volume_alpha_shape(std::span<const Vec3> points, const AlphaShapeOptions& options) {
-  if (!(options.alpha >= 0 && options.alpha <= 100))
-    fail_usage(fmt::format("{}: option alpha must be in [0, 100] m, got {}", kId, options.alpha));
+  AlphaShapeOptions::table().check(options);
   const auto pts = to_points(points);
   Shape as(pts.begin(), pts.end(), 0, Shape::REGULARIZED);
   check_dimension(as, points.size());
@@ -79,40 +90,31 @@ std::vector<double> alpha_shape_volumes(std::span<const Vec3> points, const std:
   check_dimension(as, points.size());
   std::vector<double> out;
   for (const double a : alphas) {
-    if (!(a > 0)) fail_usage(fmt::format("{}: alpha must be > 0 m in a sweep, got {}", kId, a));
+    if (!(a > 0)) fail_usage(fmt::format("alpha must be > 0 m in a sweep, got {}", a));
     out.push_back(interior_volume(as, a * a, nullptr));
   }
   return out;
 }
 
-void register_volume_alpha_shape(MethodCatalogue& registry) {
-  static const OptionBinder<AlphaShapeOptions> binder = [] {
-    OptionBinder<AlphaShapeOptions> b;
-    b.option("alpha", &AlphaShapeOptions::alpha, 0, 100, "m",
-             "radius of the alpha ball (CGAL's alpha is its square); 0: CGAL's optimal alpha for one solid",
-             "ours: a baseline, not in the papers; see the alpha sweep in the tests")
-        .option("blades_only", &AlphaShapeOptions::blades_only, 0, 1, "",
-                "labelled clouds: leaves only, without stem (1) and petioles (-5)", "ours");
-    return b;
-  }();
-  Method m;
-  m.id = kId;
-  m.level = Level::Plant;
-  m.traits = {Trait::VolumeEnvelope};
-  m.citation = {"baseline", "not in the papers: regularized alpha shape volume (CGAL Alpha_shape_3)"};
-  m.summary = "volume of the alpha shape of the plant points (a single-sided leaf encloses only its noise slab)";
-  m.options = binder.specs();
-  m.measure = [](const Sample& s, const MethodCall& call) {
-    const auto o = binder.apply(kId, call.settings);
-    const auto pts = plant_points(s.cloud, o.blades_only, kId);
-    const auto r = volume_alpha_shape(pts.points, o);
-    Measurement out;
-    out.values[Trait::VolumeEnvelope] = r.volume;
-    out.notes = {pts.note, fmt::format("alpha {:.4g} m: {} interior tetrahedra, {} solid components", r.alpha,
-                                       r.interior_cells, r.solid_components)};
-    return out;
-  };
-  registry.add(std::move(m));
+Method volume_alpha_shape_method() {
+  return make_method<AlphaShapeOptions>(
+      {.id = kId,
+       .level = Level::Plant,
+       .traits = {Trait::VolumeEnvelope},
+       .citation = {"baseline", "not in the papers: regularized alpha shape volume (CGAL Alpha_shape_3)"},
+       .summary = "volume of the alpha shape of the plant points (a single-sided leaf encloses only its noise slab)"},
+      [](const Sample& s, const AlphaShapeOptions& o) {
+        const auto pts = plant_points(s.cloud, o.blades_only, kId);
+        const auto r = volume_alpha_shape(pts.points, o);
+        Measurement out;
+        out.values[Trait::VolumeEnvelope] = r.volume;
+        pts.add_details(out.details);
+        out.details["alpha_radius_m"] = r.alpha;
+        out.details["interior_tetrahedra"] = static_cast<double>(r.interior_cells);
+        out.details["solid_components"] = static_cast<double>(r.solid_components);
+        out.notes = {pts.note};
+        return out;
+      });
 }
 
 }  // namespace tb

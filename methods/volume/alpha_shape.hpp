@@ -6,7 +6,7 @@
 // themselves (alpha -> 0: no volume) and the convex hull (alpha -> infinity).
 //
 // Trait: volume_envelope: the space the canopy encloses, down to gaps of
-// about alpha. Measured (tests/methods/volume_alpha_shape_test.cpp): on a
+// about alpha. Measured (tests/methods/volume/alpha_shape_test.cpp): on a
 // day-71 lettuce's samples it rises from a shell (0.3 % of the envelope at
 // 2 mm) through 40 % at the default 2 cm (the gaps between neighbouring
 // leaves filled, the rosette's bowl and the air around it not) and 79 % at
@@ -26,10 +26,9 @@
 // (find_optimal_alpha(1)); on a ball's volume samples that is 1.3 sample
 // spacings and still porous (92.5 % of the hull).
 //
-// Cost (tests/bench/plant_area_bench.cpp, 2 cores, lettuce canopy): 88 ms
-// at 10k points, 1.9 s at 100k, 33 s at 1M (CGAL's Delaunay and the alpha
-// values of every simplex); PCL's ConcaveHull (qhull, the boundary only)
-// 0.25 s, 4.0 s, 64 s.
+// Cost: CGAL's Delaunay triangulation and the alpha values of every
+// simplex (tests/bench/plant_area_bench.cpp compares it with PCL's
+// ConcaveHull, qhull, which gives the boundary only).
 //
 // Preconditions: at least 4 points, not coplanar.
 #pragma once
@@ -39,17 +38,14 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "methods/common/plant_point_selection.hpp"
 #include "methods/method.hpp"
 
 namespace tb {
 
-struct AlphaShapeOptions {
-  // m: radius of the alpha ball; 0 = CGAL's optimal alpha for one solid
-  // component. [0, 100]. Ours: 0.02, above the gaps between a lettuce's
-  // neighbouring leaves (mm to cm) and well below the rosette's 10-40 cm:
-  // 40 % of a day-71 lettuce's hull (the sweep in the tests).
-  double alpha = 0.02;
-  bool blades_only = false;  // labelled clouds: leaves only (plant_points.hpp; ours)
+struct AlphaShapeOptions : PlantPointOptions {
+  double alpha = 0.02;  // m, a radius; 0 = CGAL's optimal alpha
+  [[nodiscard]] static const OptionTable<AlphaShapeOptions>& table();
 };
 
 struct AlphaShapeResult {
@@ -59,13 +55,16 @@ struct AlphaShapeResult {
   std::size_t interior_cells = 0;
 };
 
-// Throws tb::Error naming volume.alpha_shape on fewer than 4 points or
-// coplanar points, or on alpha out of range.
+// Throws tb::Error on alpha out of range, fewer than 4 points, a
+// non-finite point or coplanar points. Measures `points` as given
+// (blades_only is the catalogue entry's choice of points from a labelled
+// cloud).
 [[nodiscard]] AlphaShapeResult volume_alpha_shape(std::span<const Vec3> points, const AlphaShapeOptions& options = {});
 
 // The volume at each of `alphas` (radii, m, > 0) from one triangulation: for sweeps.
 [[nodiscard]] std::vector<double> alpha_shape_volumes(std::span<const Vec3> points, const std::vector<double>& alphas);
 
-void register_volume_alpha_shape(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method volume_alpha_shape_method();
 
 }  // namespace tb

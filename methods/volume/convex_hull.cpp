@@ -1,3 +1,4 @@
+// volume.convex_hull: CGAL's hull and its exact volume (see convex_hull.hpp).
 #include "methods/volume/convex_hull.hpp"
 
 #include <array>
@@ -11,7 +12,6 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "methods/volume/plant_points.hpp"
 
 namespace tb {
 namespace {
@@ -20,12 +20,13 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<K::Point_3>;
 }  // namespace
 
-ConvexHullResult volume_convex_hull(std::span<const Vec3> points, const ConvexHullOptions&) {
-  if (points.size() < 4) fail(fmt::format("{}: need at least 4 points, got {}", kId, points.size()));
+ConvexHullResult volume_convex_hull(std::span<const Vec3> points, const ConvexHullOptions& options) {
+  ConvexHullOptions::table().check(options);
+  if (points.size() < 4) fail(fmt::format("need at least 4 points, got {}", points.size()));
   std::vector<K::Point_3> pts;
   pts.reserve(points.size());
   for (const auto& p : points) {
-    if (!p.allFinite()) fail(fmt::format("{}: a point is not finite ({}, {}, {})", kId, p.x(), p.y(), p.z()));
+    if (!p.allFinite()) fail(fmt::format("a point is not finite ({}, {}, {})", p.x(), p.y(), p.z()));
     pts.emplace_back(p.x(), p.y(), p.z());
   }
   // Coplanar (or collinear) input has no hull volume; exact predicate test
@@ -40,7 +41,7 @@ ConvexHullResult volume_convex_hull(std::span<const Vec3> points, const ConvexHu
     for (std::size_t i = 0; i < pts.size() && coplanar; ++i)
       coplanar = CGAL::orientation(pts[0], pts[i1], pts[i2], pts[i]) == CGAL::COPLANAR;
   }
-  if (coplanar) fail(fmt::format("{}: the {} points are coplanar: the hull has no volume", kId, points.size()));
+  if (coplanar) fail(fmt::format("the {} points are coplanar: the hull has no volume", points.size()));
   Mesh hull;
   CGAL::convex_hull_3(pts.begin(), pts.end(), hull);
   // Divergence theorem over the outward triangles, about a hull vertex, in
@@ -73,30 +74,24 @@ ConvexHullResult volume_convex_hull(std::span<const Vec3> points, const ConvexHu
   return r;
 }
 
-void register_volume_convex_hull(MethodCatalogue& registry) {
-  static const OptionBinder<ConvexHullOptions> binder = [] {
-    OptionBinder<ConvexHullOptions> b;
-    b.option("blades_only", &ConvexHullOptions::blades_only, 0, 1, "",
-             "labelled clouds: leaves only, without stem (1) and petioles (-5)", "ours");
-    return b;
-  }();
-  Method m;
-  m.id = kId;
-  m.level = Level::Plant;
-  m.traits = {Trait::VolumeEnvelope};
-  m.citation = {"baseline", "not in the papers: convex hull volume (CGAL convex_hull_3)"};
-  m.summary = "volume of the convex hull of the plant points (fills every concavity of the canopy)";
-  m.options = binder.specs();
-  m.measure = [](const Sample& s, const MethodCall& call) {
-    const auto o = binder.apply(kId, call.settings);
-    const auto pts = plant_points(s.cloud, o.blades_only, kId);
-    const auto r = volume_convex_hull(pts.points, o);
-    Measurement out;
-    out.values[Trait::VolumeEnvelope] = r.volume;
-    out.notes = {pts.note, fmt::format("hull: {} vertices, {} faces", r.hull_vertices, r.hull_faces)};
-    return out;
-  };
-  registry.add(std::move(m));
+Method volume_convex_hull_method() {
+  return make_method<ConvexHullOptions>(
+      {.id = kId,
+       .level = Level::Plant,
+       .traits = {Trait::VolumeEnvelope},
+       .citation = {"baseline", "not in the papers: convex hull volume (CGAL convex_hull_3)"},
+       .summary = "volume of the convex hull of the plant points (fills every concavity of the canopy)"},
+      [](const Sample& s, const ConvexHullOptions& o) {
+        const auto pts = plant_points(s.cloud, o.blades_only, kId);
+        const auto r = volume_convex_hull(pts.points, o);
+        Measurement out;
+        out.values[Trait::VolumeEnvelope] = r.volume;
+        pts.add_details(out.details);
+        out.details["hull_vertices"] = static_cast<double>(r.hull_vertices);
+        out.details["hull_faces"] = static_cast<double>(r.hull_faces);
+        out.notes = {pts.note};
+        return out;
+      });
 }
 
 }  // namespace tb

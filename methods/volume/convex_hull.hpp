@@ -11,7 +11,7 @@
 // envelope from above, and one outlier far from the plant inflates it
 // without limit. It says nothing about tissue.
 //
-// Accuracy (tests/methods/volume_convex_hull_test.cpp): exact (1e-12) on
+// Accuracy (tests/methods/volume/convex_hull_test.cpp): exact (1e-12) on
 // a cube whose corners are among the samples and on a prism whose rim
 // points are given; surface samples fall short as an inscribed polyhedron
 // must: a cylinder -0.45 % at 1e3 points, -0.0009 % at 1e5; a sphere
@@ -20,9 +20,8 @@
 // mm²) give 99.4 % of its volume_envelope: surface samples lie inside the
 // true hull, so the method can only fall short, by the extremes missed.
 //
-// Cost (tests/bench/plant_area_bench.cpp, 2 cores, lettuce canopy): 3.3 ms
-// at 10k points, 27 ms at 100k, 0.36 s at 1M; qhull through PCL 1.3 ms,
-// 11 ms, 0.15-0.39 s.
+// Cost: O(n log n) (CGAL's hull), plus an exact sum over the hull's faces
+// (tests/bench/plant_area_bench.cpp compares it with qhull through PCL).
 //
 // Preconditions: at least 4 points, not coplanar.
 #pragma once
@@ -31,13 +30,13 @@
 #include <span>
 
 #include "core/geometry.hpp"
+#include "methods/common/plant_point_selection.hpp"
 #include "methods/method.hpp"
 
 namespace tb {
 
-struct ConvexHullOptions {
-  bool blades_only = false;  // labelled clouds: leaves only (plant_points.hpp; ours)
-};
+// The hull has no parameters: only which points of a labelled cloud.
+using ConvexHullOptions = PlantPointOptions;
 
 struct ConvexHullResult {
   double volume = 0.0;           // m³
@@ -45,10 +44,12 @@ struct ConvexHullResult {
   std::size_t hull_faces = 0;    // triangles
 };
 
-// Throws tb::Error naming volume.convex_hull on fewer than 4 points or
-// coplanar points.
+// Throws tb::Error on fewer than 4 points, a non-finite point or coplanar
+// points. Measures `points` as given (blades_only is the catalogue entry's
+// choice of points from a labelled cloud).
 [[nodiscard]] ConvexHullResult volume_convex_hull(std::span<const Vec3> points, const ConvexHullOptions& options = {});
 
-void register_volume_convex_hull(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method volume_convex_hull_method();
 
 }  // namespace tb

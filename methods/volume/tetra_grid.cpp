@@ -1,3 +1,5 @@
+// volume.tetra_grid: short-edged tetrahedra on the leaf mesh's vertices and
+// the grid count of eq. 11 (see tetra_grid.hpp).
 #include "methods/volume/tetra_grid.hpp"
 
 #include <fmt/format.h>
@@ -12,9 +14,8 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "methods/common/delaunay_3d.hpp"
 #include "methods/common/graph.hpp"
-#include "methods/volume/delaunay_3.hpp"
-#include "methods/volume/plant_points.hpp"
 
 namespace tb {
 namespace {
@@ -237,17 +238,26 @@ TetraUnion tetra_union_grid(std::span<const Vec3> vertices, double max_edge, dou
   return out;
 }
 
+const OptionTable<TetraGridOptions>& TetraGridOptions::table() {
+  using O = TetraGridOptions;
+  static const auto t = OptionTable<O>()
+      .include(PlantMeshOptions::table())
+      .option("tetra_edge_length", &O::tetra_edge_length, Range::closed(1e-5, 0.2), "m",
+              "TetraEdgeLength: every tetrahedron edge is shorter",
+              "lettuce-kinect 2.6.3, Table 2 (= TriEdgeLength, 'to ensure the consistency of shape representation')")
+      .option("volume_precision", &O::volume_precision, Range::closed(1e-5, 0.05), "m",
+              "VolumePrecision: spacing of the counting lattice", "lettuce-kinect 2.6.3, eq. 11, Figure 9b, Table 2")
+      .option("tetrahedra", &O::tetrahedra, Range::closed(0, 1), "",
+              "0: Delaunay tetrahedra with short edges; 1: every 4 pairwise close vertices (the paper's overlaps)",
+              "lettuce-kinect 2.6.3, Figure 10a: 1 (overlapping tetrahedra); 0 is ours, a 10-50x faster subset")
+      .option("max_tetrahedra", &O::max_tetrahedra, Range::closed(1, 1e10), "count",
+              "tetrahedra=1 refuses to enumerate more than this", "ours: 2e8 is 4-7 min on 2 cores")
+      .include(PlantPointOptions::table());
+  return t;
+}
+
 TetraGridResult volume_tetra_grid(std::span<const Vec3> points, const TetraGridOptions& options) {
-  auto bad = [](const char* key, double v, const char* range) {
-    fail_usage(fmt::format("{}: option {} must be in {}, got {}", kId, key, range, v));
-  };
-  if (!(options.tetra_edge_length >= 1e-5 && options.tetra_edge_length <= 0.2))
-    bad("tetra_edge_length", options.tetra_edge_length, "[1e-05, 0.2] m");
-  if (!(options.volume_precision >= 1e-5 && options.volume_precision <= 0.05))
-    bad("volume_precision", options.volume_precision, "[1e-05, 0.05] m");
-  if (options.tetrahedra != 0 && options.tetrahedra != 1) bad("tetrahedra", options.tetrahedra, "{0, 1}");
-  if (!(options.max_tetrahedra >= 1 && options.max_tetrahedra <= 1e10))
-    bad("max_tetrahedra", options.max_tetrahedra, "[1, 1e10]");
+  TetraGridOptions::table().check(options);
   TetraGridResult r;
   r.mesh = plant_mesh(points, options, kId);
   r.grid = tetra_union_grid(r.mesh.mesh.vertices, options.tetra_edge_length, options.volume_precision,
@@ -256,44 +266,30 @@ TetraGridResult volume_tetra_grid(std::span<const Vec3> points, const TetraGridO
   return r;
 }
 
-void register_volume_tetra_grid(MethodCatalogue& registry) {
-  static const OptionBinder<TetraGridOptions> binder = [] {
-    OptionBinder<TetraGridOptions> b;
-    bind_plant_mesh_options(b);
-    b.option("tetra_edge_length", &TetraGridOptions::tetra_edge_length, 1e-5, 0.2, "m",
-             "TetraEdgeLength: every tetrahedron edge is shorter", "lettuce-kinect 2.6.3, Table 2")
-        .option("volume_precision", &TetraGridOptions::volume_precision, 1e-5, 0.05, "m",
-                "VolumePrecision: spacing of the counting lattice", "lettuce-kinect 2.6.3, eq. 11, Table 2")
-        .option("tetrahedra", &TetraGridOptions::tetrahedra, 0, 1, "",
-                "0: Delaunay tetrahedra with short edges; 1: every 4 pairwise close vertices (the paper's overlaps)",
-                "lettuce-kinect 2.6.3, Figure 10a: 1 (overlapping tetrahedra); 0 is ours, a 10-50x faster subset")
-        .option("max_tetrahedra", &TetraGridOptions::max_tetrahedra, 1, 1e10, "count",
-                "tetrahedra=1 refuses to enumerate more than this", "ours: 2e8 is 4-7 min on 2 cores")
-        .option("blades_only", &TetraGridOptions::blades_only, 0, 1, "",
-                "labelled clouds: leaves only, without stem (1) and petioles (-5)", "ours");
-    return b;
-  }();
-  Method m;
-  m.id = kId;
-  m.level = Level::Plant;
-  m.traits = {Trait::VolumeTissue};
-  m.citation = {"lettuce-kinect", "2.6.3, eq. 11"};
-  m.summary = "lattice points inside short-edged tetrahedra on the leaf mesh's vertices x spacing³ (a shell, not tissue)";
-  m.options = binder.specs();
-  m.measure = [](const Sample& s, const MethodCall& call) {
-    const auto o = binder.apply(kId, call.settings);
-    const auto pts = plant_points(s.cloud, o.blades_only, kId);
-    const auto r = volume_tetra_grid(pts.points, o);
-    Measurement out;
-    out.values[Trait::VolumeTissue] = r.volume;
-    out.notes = {pts.note, r.mesh.stats.text(),
-                 fmt::format("{} {} tetrahedra on {} mesh vertices, {} lattice points", r.grid.tetrahedra,
-                             o.tetrahedra == 0 ? "Delaunay" : "all-clique", r.mesh.mesh.vertices.size(),
-                             r.grid.grid_points),
-                 "measures the shell the points span along the surface, not the tissue: see tetra_grid.hpp"};
-    return out;
-  };
-  registry.add(std::move(m));
+Method volume_tetra_grid_method() {
+  return make_method<TetraGridOptions>(
+      {.id = kId,
+       .level = Level::Plant,
+       .traits = {Trait::VolumeTissue},
+       .citation = {"lettuce-kinect", "2.6.3, eq. 11"},
+       .summary = "lattice points inside short-edged tetrahedra on the leaf mesh's vertices x spacing³ (a shell, "
+                  "not tissue)"},
+      [](const Sample& s, const TetraGridOptions& o) {
+        const auto pts = plant_points(s.cloud, o.blades_only, kId);
+        const auto r = volume_tetra_grid(pts.points, o);
+        Measurement out;
+        out.values[Trait::VolumeTissue] = r.volume;
+        pts.add_details(out.details);
+        r.mesh.stats.add_details(out.details);
+        out.details["tetrahedra"] = static_cast<double>(r.grid.tetrahedra);
+        out.details["mesh_vertices"] = static_cast<double>(r.mesh.mesh.vertices.size());
+        out.details["lattice_points"] = static_cast<double>(r.grid.grid_points);
+        out.notes = {pts.note,
+                     o.tetrahedra == 0 ? "tetrahedra: Delaunay, edges below tetra_edge_length"
+                                       : "tetrahedra: every 4 pairwise close vertices (all-clique)",
+                     "measures the shell the points span along the surface, not the tissue: see tetra_grid.hpp"};
+        return out;
+      });
 }
 
 }  // namespace tb

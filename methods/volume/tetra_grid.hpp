@@ -1,8 +1,8 @@
 // volume.tetra_grid: plant volume by tetrahedra and grid counting
 // (lettuce-kinect 2.6.3, eq. 11, Figure 10). The vertices of the leaf mesh
-// (2.4.2, plant_mesh.hpp) are joined into tetrahedra whose six edges are all
-// shorter than TetraEdgeLength; a cubic lattice at spacing VolumePrecision
-// covers them; the volume is the number of lattice points inside any
+// (2.4.2, methods/common/plant_surface_mesh.hpp) are joined into tetrahedra
+// whose six edges are all shorter than TetraEdgeLength; a cubic lattice at
+// spacing VolumePrecision covers them; the volume is the number of lattice points inside any
 // tetrahedron times the spacing cubed, V = N_V * Δd_V³.
 //
 // Which tetrahedra (option `tetrahedra`):
@@ -14,11 +14,10 @@
 //       volume. There are ~ 200 such 4-cliques per mesh vertex.
 //   0 = the Delaunay tetrahedra of the vertices with all edges shorter than
 //       TetraEdgeLength (ours): a subdivision, so a subset of the paper's
-//       union, and 10-50 times faster. On ideal lettuce samples the paper's
-//       set gives 20-30 % more volume (tests/methods/
-//       volume_tetra_grid_test.cpp); on a 100k-point lettuce the paper's
-//       set takes 2.5-5 s, on a 165k-point one 10.8 s against 0.87 s.
-//       The measurements below marked "(Delaunay set)" use 0.
+//       union, with ~ 2 tetrahedra per vertex instead of ~ 200. On ideal
+//       lettuce samples the paper's set gives 20-30 % more volume
+//       (tests/methods/volume/tetra_grid_test.cpp). The measurements below
+//       marked "(Delaunay set)" use 0.
 
 // Trait: volume_tissue, as declared by the paper, which fits this volume
 // against the water the cut leaves displace (2.7) and calls it the
@@ -27,18 +26,18 @@
 // shell along them, as thick as the points' spread across the surface
 // (noise, two layers of a leaf seen from both sides) and the curvature,
 // plus the gaps between surfaces closer than TetraEdgeLength (a lettuce
-// head's stacked leaves). Measured (volume_tetra_grid_test.cpp, Delaunay set): an exactly
-// flat leaf has no volume (coplanar: an error); bent onto an arc of radius
-// 10 cm, 0.025 mm thick (0.053 mm at 5 cm); 0.24 mm with 0.5 mm noise; two
-// layers 3-6 mm apart fill 0.9 of the gap, 10 mm apart nothing; the
-// leaf's tissue (0.3-0.6 mm for lettuce) is not seen by any sensor. On
+// head's stacked leaves). Measured (tests/methods/volume/tetra_grid_test.cpp,
+// Delaunay set): an exactly flat leaf has no volume (coplanar: an error);
+// bent onto an arc of radius 10 cm, 0.025 mm thick (0.053 mm at 5 cm);
+// 0.24 mm with 0.5 mm noise; two layers 3-6 mm apart fill 0.9 of the gap,
+// 10 mm apart nothing; the leaf's tissue (0.3-0.6 mm for lettuce) is not seen by any sensor. On
 // ideal lettuce samples it is 1.27 (day 28), 1.81 (day 50), 1.68 (day 71)
 // times volume_tissue; on a simulated Kinect scan (day 70) 5.3 times.
 // That ratio depends on the plant's geometry and the sensor; the paper's
 // fitted models absorb it, a tissue estimate it is not. volume_envelope
 // (convex hull) is 20-30 times larger.
 //
-// The grid (volume_tetra_grid_test.cpp): exact on a cube tiled by lattice
+// The grid (tetra_grid_test.cpp): exact on a cube tiled by lattice
 // vertices; equal to a naive point-in-every-tetrahedron count for both
 // sets; against the exact union of the Delaunay set (its tetrahedra do not
 // overlap) -2.7 % at 4 mm, +0.003 % at the paper's 0.5 mm (its Figure 9b:
@@ -49,15 +48,9 @@
 // random and turned them into wedges: a flat tilted leaf measured 0.04 mm
 // thick instead of 2e-8 mm.)
 //
-// Cost (tests/bench/plant_area_bench.cpp, 2 cores): a day-71 lettuce canopy
-// 0.15 s at 10k points, 0.53-0.58 s at 100k, 0.94-1.03 s at 1M (mostly
-// the mesh's cost; the tetrahedra and count on its 19k vertices 0.09-0.11
-// s for 33k tetrahedra; the paper's set 2.5-5.0 s, 3.7M tetrahedra; ranges
-// are runs under different load). The issue's case, 100k points of a
-// simulated Kinect scan of a day-70 lettuce (preset lettuce-kinect, sample
-// 62, leaf, stem and petiole points): 0.89-1.0 s, well under the 10 s
-// asked for. The naive count is 250 times slower than the column
-// rasterizer on a 43-vertex piece.
+// Cost: the mesh's, then each tetrahedron rasterized column by column over
+// its footprint (tests/bench/plant_area_bench.cpp times both sets and a
+// naive point-in-every-tetrahedron count).
 //
 // Preconditions: at least 4 mesh vertices, not coplanar.
 #pragma once
@@ -67,29 +60,20 @@
 #include <string>
 
 #include "core/geometry.hpp"
+#include "methods/common/plant_point_selection.hpp"
+#include "methods/common/plant_surface_mesh.hpp"
 #include "methods/method.hpp"
-#include "methods/volume/plant_mesh.hpp"
 
 namespace tb {
 
 enum class TetraSet { Delaunay = 0, AllCliques = 1 };
 
-struct TetraGridOptions : PlantMeshOptions {
-  // TetraEdgeLength, m: every tetrahedron edge is shorter. [1e-5, 0.2].
-  // lettuce-kinect 2.6.3, Table 2: 0.008 (= TriEdgeLength, "to ensure the
-  // consistency of shape representation").
-  double tetra_edge_length = 0.008;
-  // VolumePrecision, m: lattice spacing. [1e-5, 0.05]. lettuce-kinect 2.6.3,
-  // Figure 9b, Table 2: 0.0005.
-  double volume_precision = 0.0005;
-  // Which tetrahedra: 1 all 4-cliques (the paper's reading, default), 0
-  // the Delaunay subset (ours, 10-50 times faster). See above.
-  int tetrahedra = 1;
-  // count: the all-cliques reading refuses (throws) rather than enumerate
-  // more tetrahedra than this (ours: 2e8 is 4-7 min on 2 cores, at
-  // 0.5-0.75 M tetrahedra/s on lettuce meshes). [1, 1e10].
+struct TetraGridOptions : PlantMeshOptions, PlantPointOptions {
+  double tetra_edge_length = 0.008;   // TetraEdgeLength, m
+  double volume_precision = 0.0005;   // VolumePrecision, m
+  int tetrahedra = 1;                 // a TetraSet: which tetrahedra (above)
   double max_tetrahedra = 2e8;
-  bool blades_only = false;  // as MeshTotalOptions::blades_only (ours)
+  [[nodiscard]] static const OptionTable<TetraGridOptions>& table();
 };
 
 struct TetraUnion {
@@ -113,8 +97,11 @@ struct TetraGridResult {
   PlantMesh mesh;
 };
 
+// Throws tb::Error on options out of range, and naming volume.tetra_grid
+// on the preconditions of the mesh and of tetra_union_grid.
 [[nodiscard]] TetraGridResult volume_tetra_grid(std::span<const Vec3> points, const TetraGridOptions& options = {});
 
-void register_volume_tetra_grid(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method volume_tetra_grid_method();
 
 }  // namespace tb

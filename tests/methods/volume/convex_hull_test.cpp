@@ -19,6 +19,7 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "harness/run.hpp"
 #include "methods/method.hpp"
 #include "methods/volume/convex_hull.hpp"
 #include "support/errors.hpp"
@@ -179,19 +180,23 @@ TEST(VolumeConvexHull, LettuceFallsJustShortOfItsEnvelope) {
 
 TEST(VolumeConvexHull, DegenerateInputNamesTheMethod) {
   EXPECT_EQ(message_of([] { (void)volume_convex_hull(std::vector<Vec3>(3, Vec3::Zero())); }),
-            "volume.convex_hull: need at least 4 points, got 3");
+            "need at least 4 points, got 3");
   std::vector<Vec3> flat;
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 10; ++j) flat.emplace_back(0.125 * i, 0.25 * j, 0.125 * i + 0.5 * j);  // a tilted plane, exact in binary
   EXPECT_EQ(message_of([&] { (void)volume_convex_hull(flat); }),
-            "volume.convex_hull: the 100 points are coplanar: the hull has no volume");
+            "the 100 points are coplanar: the hull has no volume");
   std::vector<Vec3> same(10, Vec3(1, 2, 3));
   EXPECT_EQ(message_of([&] { (void)volume_convex_hull(same); }),
-            "volume.convex_hull: the 10 points are coplanar: the hull has no volume");
+            "the 10 points are coplanar: the hull has no volume");
   auto nan = cube_points(0.1, Vec3::Zero(), 10, false, 1);
   nan[3].z() = INFINITY;
-  EXPECT_EQ(message_of([&] { (void)volume_convex_hull(nan); }).substr(0, 43),
-            "volume.convex_hull: a point is not finite (");
+  EXPECT_EQ(message_of([&] { (void)volume_convex_hull(nan); }).substr(0, 23), "a point is not finite (");
+  // What a user reads names the method.
+  Sample s;
+  s.cloud.points = flat;
+  EXPECT_EQ(run_one(builtin_methods().get("volume.convex_hull"), s, {}).error,
+            "volume.convex_hull: the 100 points are coplanar: the hull has no volume");
 }
 
 TEST(VolumeConvexHull, RegisteredMethodEstimatesTheEnvelope) {
@@ -202,5 +207,12 @@ TEST(VolumeConvexHull, RegisteredMethodEstimatesTheEnvelope) {
   s.cloud.points = cube_points(0.1, Vec3::Zero(), 1000, false, 1);
   s.cloud.labels.assign(s.cloud.points.size(), 2);  // all leaf
   s.cloud.labels[0] = organ::pot;                   // an interior point: dropped, no change
-  EXPECT_NEAR(m.measure(s, {}).values.at(Trait::VolumeEnvelope), 1e-3, 1e-15);
+  const Measurement out = m.measure(s, {});
+  EXPECT_NEAR(out.values.at(Trait::VolumeEnvelope), 1e-3, 1e-15);
+  EXPECT_EQ(out.details.at("plant_points"), static_cast<double>(s.cloud.size() - 1));
+  EXPECT_EQ(out.details.at("cloud_points"), static_cast<double>(s.cloud.size()));
+  std::vector<Vec3> kept(s.cloud.points.begin() + 1, s.cloud.points.end());
+  const auto r = volume_convex_hull(kept);
+  EXPECT_EQ(out.details.at("hull_vertices"), static_cast<double>(r.hull_vertices));
+  EXPECT_EQ(out.details.at("hull_faces"), static_cast<double>(r.hull_faces));
 }

@@ -1,6 +1,6 @@
 // area.projected_grid: projected leaf area of a plant by grid counting
 // (lettuce-kinect 2.6.2, eq. 10, Figure 8): the leaf mesh (2.4.2,
-// plant_mesh.hpp) is projected onto the x-y plane; a square lattice of
+// methods/common/plant_surface_mesh.hpp) is projected onto the x-y plane; a square lattice of
 // points at spacing ProjAreaPrecision covers it; the area is the number of
 // lattice points inside any projected triangle times the spacing squared,
 // S_PA = N_PA * Δd_PA².
@@ -13,7 +13,7 @@
 // The count is a Riemann sum of the union's indicator: its error is bounded
 // by the area within spacing / sqrt(2) of the union's outline, and in
 // practice far smaller (alternating signs). Against CGAL's exact union of
-// the projected triangles (tests/methods/plant_area_projected_grid_test.cpp):
+// the projected triangles (tests/methods/area/projected_grid_test.cpp):
 // a day-50 lettuce's true blades -0.005 % at 4 mm, +0.026 % at the paper's
 // 1 mm, +0.007 % at 0.5 mm (the paper: < 0.2 % at 1 mm against 0.1 mm);
 // 150 overlapping triangles < 0.2 % from 1 mm down. The lattice is anchored
@@ -26,20 +26,20 @@
 // lettuce samples -7.1 % (day 28), -3.4 % (day 50), -2.1 % (day 71): the
 // area the mesh loses where inner leaves touch lies under other leaves and
 // does not show. The mesh includes the stem and petioles when they are in
-// the points (plant_points.hpp): seen from above a lettuce stem is inside
+// the points (plant_point_selection.hpp): seen from above a lettuce stem is inside
 // the rosette and adds nothing; blades_only drops them.
 //
-// Projection direction: the registered method rotates the points so that
+// Projection direction: the catalogue entry rotates the points so that
 // the sample's up (Sample::frame.up; +z in the synthetic data and in
 // lettuce-kinect's turntable frame) becomes +z (ours: the paper projects
 // "along z axis" in its turntable frame).
 //
-// Cost: the mesh's (0.13 s at 10k points, 0.49 s at 100k, 0.99 s at 1M on
-// a day-71 lettuce); the count itself 3 ms for that mesh's 35k triangles,
-// where CGAL's exact union of the same triangles takes 2.1 s
-// (tests/bench/plant_area_bench.cpp, 2 cores).
+// Cost: the mesh's; the count is linear in the lattice points the
+// triangles cover (one row span per triangle and lattice row), far below
+// an exact union of the projected triangles
+// (tests/bench/plant_area_bench.cpp compares the two).
 //
-// Preconditions: those of the mesh (plant_mesh.hpp).
+// Preconditions: those of the mesh (plant_surface_mesh.hpp).
 #pragma once
 
 #include <cstddef>
@@ -48,16 +48,15 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "methods/common/plant_point_selection.hpp"
+#include "methods/common/plant_surface_mesh.hpp"
 #include "methods/method.hpp"
-#include "methods/volume/plant_mesh.hpp"
 
 namespace tb {
 
-struct ProjectedGridOptions : PlantMeshOptions {
-  // ProjAreaPrecision, m: lattice spacing. [1e-5, 0.05]. lettuce-kinect
-  // 2.6.2, Figure 9a, Table 2: 0.001.
-  double proj_area_precision = 0.001;
-  bool blades_only = false;  // as MeshTotalOptions::blades_only (ours)
+struct ProjectedGridOptions : PlantMeshOptions, PlantPointOptions {
+  double proj_area_precision = 0.001;  // ProjAreaPrecision, m
+  [[nodiscard]] static const OptionTable<ProjectedGridOptions>& table();
 };
 
 struct GridArea {
@@ -80,12 +79,16 @@ struct ProjectedGridResult {
 // Rotates `points` so that `up` (the sample's zenith, Sample::frame.up; any
 // length > 0) becomes +z, the direction the lattice projects along; a no-op
 // when it already is. Returns a note saying which. Throws tb::Error (Input)
-// naming area.projected_grid on a zero or non-finite `up`.
+// on a zero or non-finite `up`.
 std::string to_up_frame(std::vector<Vec3>& points, const Vec3& up);
 
+// Throws tb::Error on options out of range, and naming area.projected_grid
+// on the mesh's preconditions. Projects `points` along +z as given (the
+// catalogue entry turns the sample's up onto +z first, to_up_frame).
 [[nodiscard]] ProjectedGridResult area_projected_grid(std::span<const Vec3> points,
                                                       const ProjectedGridOptions& options = {});
 
-void register_area_projected_grid(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method area_projected_grid_method();
 
 }  // namespace tb

@@ -16,8 +16,9 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "harness/run.hpp"
+#include "methods/common/delaunay_3d.hpp"
 #include "methods/method.hpp"
-#include "methods/volume/delaunay_3.hpp"
 #include "methods/volume/tetra_grid.hpp"
 #include "support/errors.hpp"
 #include "synthetic/analytic_leaf.hpp"
@@ -261,15 +262,20 @@ TEST(VolumeTetraGrid, DegenerateInputAndOptionsNameTheMethod) {
     return message_of([&] { (void)volume_tetra_grid(ball, o); });
   };
   EXPECT_EQ(err([](auto& o) { o.tetra_edge_length = 0; }),
-            "volume.tetra_grid: option tetra_edge_length must be in [1e-05, 0.2] m, got 0");
+            "option tetra_edge_length = 0 is outside its valid range [1e-05, 0.2]");
   EXPECT_EQ(err([](auto& o) { o.volume_precision = 0.1; }),
-            "volume.tetra_grid: option volume_precision must be in [1e-05, 0.05] m, got 0.1");
-  EXPECT_EQ(err([](auto& o) { o.tetrahedra = 2; }), "volume.tetra_grid: option tetrahedra must be in {0, 1}, got 2");
+            "option volume_precision = 0.1 is outside its valid range [1e-05, 0.05]");
+  EXPECT_EQ(err([](auto& o) { o.tetrahedra = 2; }), "option tetrahedra = 2 is outside its valid range [0, 1]");
   EXPECT_EQ(err([](auto& o) { o.max_tetrahedra = 0; }),
-            "volume.tetra_grid: option max_tetrahedra must be in [1, 1e10], got 0");
+            "option max_tetrahedra = 0 is outside its valid range [1, 10000000000]");
   EXPECT_EQ(err([](auto& o) { o.point_spacing = 1; }),
-            "volume.tetra_grid: option point_spacing must be in [1e-05, 0.05] m, got 1");
+            "option point_spacing = 1 is outside its valid range [1e-05, 0.05]");
   const Method& m = builtin_methods().get("volume.tetra_grid");
   ASSERT_EQ(m.traits, std::vector<Trait>{Trait::VolumeTissue});
   EXPECT_EQ(m.level, Level::Plant);
+  // What a user reads names the method.
+  Sample s;
+  s.cloud.points = ball;
+  EXPECT_EQ(run_one(m, s, {.settings = {{"tetrahedra", "2"}}}).error,
+            "volume.tetra_grid: option tetrahedra = 2 is outside its valid range [0, 1]");
 }

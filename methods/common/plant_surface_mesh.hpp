@@ -11,7 +11,7 @@
 //      points further apart than pairwise merging would), then rounds in which
 //      each point merges with its nearest neighbour closer than PointSpacing
 //      into their weighted centroid, until no two points are closer.
-//      Measured consequence (tests/methods/plant_area_mesh_total_test.cpp):
+//      Measured consequence (tests/methods/area/mesh_total_test.cpp):
 //      the margin's merged points are centroids lying inside the leaf, so
 //      the mesh loses a strip of 0.54 PointSpacing (+-0.1) along every
 //      margin: -4.2 % on a 5 cm disk, -13 % on narrow maize blades. Layers
@@ -79,9 +79,9 @@
 //      holes (loops of 4-8 edges, left open) are boundaries too: smoothing
 //      draws them together, which gives back a little area.
 //
-// Where it fails (measured, plant_area_mesh_total_test.cpp): leaves lying
-// within a few mm of each other (a lettuce head's inner leaves) put points
-// inside each other's triangles' enclosing balls or merge into one sheet:
+// Where it fails (measured, tests/methods/area/mesh_total_test.cpp): leaves
+// lying within a few mm of each other (a lettuce head's inner leaves) put
+// points inside each other's triangles' enclosing balls or merge into one sheet:
 // -20 to -30 % on those leaves, -11.5 % on a day-71 lettuce; noise of 1 mm
 // (sd) along the normal makes the merged cloud a slab the filters shred
 // (-22 %), while <= 0.75 mm costs nothing; the paper denoises first (MIE,
@@ -90,9 +90,8 @@
 // Cost: O(n log n) in the input points for the down-sampling; everything
 // after it depends on the down-sampled count m (~ one-sided area /
 // (1.9 PointSpacing^2)), not on n: Delaunay O(m log m), the pair tests
-// O(m k^2) with k ~ 25 points within TriEdgeLength. A day-71 lettuce
-// canopy: 0.12 s at 10k points, 0.51 s at 100k, 0.90 s at 1M (19-21k merged
-// points; 2 cores; tests/bench/plant_area_bench.cpp).
+// O(m k^2) with k ~ 25 points within TriEdgeLength
+// (tests/bench/plant_area_bench.cpp times it).
 //
 // Thread safety: pure; concurrent calls are safe.
 #pragma once
@@ -100,9 +99,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <span>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -110,38 +109,22 @@
 
 namespace tb {
 
+// The options of the mesh, shared by the three methods built on it
+// (area.mesh_total, area.projected_grid, volume.tetra_grid; their options
+// structs derive from this one and include its table).
 struct PlantMeshOptions {
-  // PointSpacing, m: least distance between down-sampled points. [1e-5, 0.05].
-  // lettuce-kinect 2.4.2, Table 2: 0.002.
-  double point_spacing = 0.002;
-  // TriEdgeLength, m: every triangle edge is shorter. [1e-5, 0.2].
-  // lettuce-kinect 2.4.2, Table 2: 0.008 ("adjusted together" with PointSpacing).
-  double tri_edge_length = 0.008;
-  // BoundarySmoothR, m: smoothing range along the boundary; 0 = no smoothing.
-  // [0, 0.2]. lettuce-kinect 2.4.2, Table 2: 0.015.
-  double boundary_smooth_radius = 0.015;
-  // deg: a triangle whose normal is further than this from the local surface
-  // normal is "nearly perpendicular to surfaces" and removed. [0, 90] (90:
-  // filter off). Ours: curvature over TriEdgeLength on a lettuce leaf tilts
-  // genuine triangles by < 25°; bridges between layers stand at > 75°.
+  double point_spacing = 0.002;           // PointSpacing
+  double tri_edge_length = 0.008;         // TriEdgeLength
+  double boundary_smooth_radius = 0.015;  // BoundarySmoothR
   double perpendicular_deg = 70.0;
-  // count: nearest points for the local surface normal (PCA). [5, 100]. Ours:
-  // a disk of ~ 2.3 PointSpacing, inside one leaf where leaves lie 5 mm apart.
   int normal_neighbours = 16;
-  // deg: two triangles on one edge opening by less than this lie on top of
-  // each other. [0, 90] (0: filter off). Ours: genuine surfaces fold by much
-  // less at this scale (an opening of 30° is a 150° crease).
   double overlap_fold_deg = 30.0;
-  // m²: components of less total area are removed. [0, 1]. Ours (the paper:
-  // "a small total area"): 0.5 cm², a fifth of the smallest lettuce leaf at
-  // day 28, ~ 25 triangles at the default spacing.
   double min_component_area = 5e-5;
-  // count: holes with at most this many edges are closed; [0, 3]. lettuce-
-  // kinect 2.4.2: "holes with just three edges"; 0: off.
   int max_hole_edges = 3;
+  [[nodiscard]] static const OptionTable<PlantMeshOptions>& table();
 };
 
-// What each step did, for notes and tests.
+// What each step did, for a measurement's details and for tests.
 struct PlantMeshStats {
   std::size_t input_points = 0;
   std::size_t merged_points = 0;          // after down-sampling
@@ -163,7 +146,10 @@ struct PlantMeshStats {
   std::size_t holes_four_to_eight = 0;    // loops of 4-8 edges left open (the paper fills only 3)
   std::size_t boundary_vertices = 0;
   double area_before_smoothing = 0.0;     // m²
-  [[nodiscard]] std::string text() const;  // one line for notes
+  [[nodiscard]] std::string text() const;  // one line, for error messages
+  // The counts of text() into a measurement's details, keys "mesh_<field>"
+  // ("mesh_area_before_smoothing_m2").
+  void add_details(std::map<std::string, double>& details) const;
 };
 
 struct PlantMesh {
@@ -171,12 +157,9 @@ struct PlantMesh {
   PlantMeshStats stats;
 };
 
-// Throws tb::Error (Usage) naming `method` and the field on an option out of
-// the ranges above.
-void check_plant_mesh_options(const PlantMeshOptions& options, const std::string& method);
-
-// The mesh of steps 1-6. Throws tb::Error naming `method` when fewer than 3
-// points remain after down-sampling or no triangle survives.
+// The mesh of steps 1-6. Throws tb::Error on options out of their table's
+// ranges, and naming `method` when fewer than 3 points remain after
+// down-sampling or no triangle survives.
 [[nodiscard]] PlantMesh plant_mesh(std::span<const Vec3> points, const PlantMeshOptions& options,
                                    const std::string& method);
 
@@ -195,33 +178,5 @@ void check_plant_mesh_options(const PlantMeshOptions& options, const std::string
 // `rounds` (optional) receives the number of pairwise rounds after the greedy pass.
 [[nodiscard]] std::vector<Vec3> merge_close_points(std::span<const Vec3> points, double spacing,
                                                    std::size_t* rounds = nullptr);
-
-// Describes the PlantMeshOptions fields on `binder` (key, range, unit,
-// meaning, source), for every method whose Options struct derives from
-// PlantMeshOptions: one description for the three methods that share the mesh.
-template <class Opts>
-void bind_plant_mesh_options(OptionBinder<Opts>& binder) {
-  using M = PlantMeshOptions;
-  auto f = [](auto M::*field) { return static_cast<std::remove_reference_t<decltype(Opts{}.*field)> Opts::*>(field); };
-  binder
-      .option("point_spacing", f(&M::point_spacing), 1e-5, 0.05, "m",
-              "PointSpacing: least distance between down-sampled points", "lettuce-kinect 2.4.2, Table 2")
-      .option("tri_edge_length", f(&M::tri_edge_length), 1e-5, 0.2, "m",
-              "TriEdgeLength: every triangle edge is shorter", "lettuce-kinect 2.4.2, Table 2")
-      .option("boundary_smooth_radius", f(&M::boundary_smooth_radius), 0.0, 0.2, "m",
-              "BoundarySmoothR: smoothing range along the mesh boundary (0: none)", "lettuce-kinect 2.4.2, Table 2")
-      .option("perpendicular_deg", f(&M::perpendicular_deg), 0.0, 90.0, "deg",
-              "triangles further than this from the local surface normal are removed (90: off)",
-              "ours: lettuce-kinect 2.4.2 names the filter, not its threshold")
-      .option("normal_neighbours", f(&M::normal_neighbours), 5, 100, "count",
-              "nearest points for the local surface normal (PCA)", "ours")
-      .option("overlap_fold_deg", f(&M::overlap_fold_deg), 0.0, 90.0, "deg",
-              "two triangles on an edge opening by less than this overlap; one goes (0: off)",
-              "ours: lettuce-kinect 2.4.2 names redundant paired triangles")
-      .option("min_component_area", f(&M::min_component_area), 0.0, 1.0, "m2",
-              "components of less total area are removed", "ours: lettuce-kinect 2.4.2 says 'small total area'")
-      .option("max_hole_edges", f(&M::max_hole_edges), 0, 3, "count",
-              "holes with at most this many edges are closed (0: off)", "lettuce-kinect 2.4.2: three-edge holes");
-}
 
 }  // namespace tb

@@ -13,9 +13,9 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "methods/area/mesh_total.hpp"
+#include "methods/common/point_index.hpp"
 #include "methods/method.hpp"
-#include "methods/volume/mesh_total.hpp"
-#include "methods/volume/point_index.hpp"
 #include "support/errors.hpp"
 #include "synthetic/analytic_leaf.hpp"
 #include "synthetic/plant.hpp"
@@ -212,7 +212,7 @@ TEST(PlantAreaMeshTotal, LettuceLosesAreaWhereLeavesTouch) {
 
   // Each mesh triangle to the leaf of the cloud point nearest its first
   // vertex; each leaf's share of points with another leaf within 2 mm.
-  const volume_internal::PointIndex index(cloud.points);
+  const PointIndex index(cloud.points, 16);
   auto nearest_label = [&](const Vec3& p) {
     int label = 0;
     double best = INFINITY;
@@ -278,7 +278,7 @@ TEST(PlantAreaMeshTotal, DegenerateInputNamesTheMethod) {
   MeshTotalOptions o;
   o.point_spacing = -0.002;
   EXPECT_EQ(message_of([&] { (void)area_mesh_total(nan, o); }),
-            "area.mesh_total: option point_spacing must be in [1e-05, 0.05] m, got -0.002");
+            "option point_spacing = -0.002 is outside its valid range [1e-05, 0.05]");
 }
 
 // The registered method measures the plant points of a labelled scan
@@ -305,6 +305,10 @@ TEST(PlantAreaMeshTotal, RegisteredMethodSelectsThePlantPoints) {
   EXPECT_DOUBLE_EQ(only.values.at(Trait::TotalLeafArea), area_mesh_total(leaf_points).total_leaf_area);
   EXPECT_GT(all.values.at(Trait::TotalLeafArea), only.values.at(Trait::TotalLeafArea));  // + stem
   EXPECT_NE(all.notes.front().find("stem (1)"), std::string::npos);
+  EXPECT_EQ(only.details.at("plant_points"), static_cast<double>(leaf_points.size()));
+  EXPECT_EQ(only.details.at("cloud_points"), static_cast<double>(s.cloud.size()));
+  EXPECT_GT(all.details.at("plant_points"), only.details.at("plant_points"));
+  EXPECT_EQ(only.details.at("mesh_input_points"), static_cast<double>(leaf_points.size()));
   Sample unlabelled;
   unlabelled.cloud.points = leaf_points;
   EXPECT_DOUBLE_EQ(m.measure(unlabelled, {}).values.at(Trait::TotalLeafArea),

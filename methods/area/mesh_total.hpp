@@ -1,7 +1,7 @@
 // area.mesh_total: total leaf area of a plant as the summed area of the
 // triangles of its leaf-surface mesh (lettuce-kinect 2.6.2: "total leaf area
 // was simply calculated by summating the area of all triangles in the mesh";
-// the mesh is that of 2.4.2, plant_mesh.hpp).
+// the mesh is that of 2.4.2, methods/common/plant_surface_mesh.hpp).
 //
 // Trait: total_leaf_area, one-sided. What it measures is the area of the
 // surface the points describe: one sheet per leaf when each leaf is one
@@ -13,7 +13,7 @@
 // when in the points, add their surface (a lettuce's stem: about 1 % of
 // its leaf area); blades_only leaves them out.
 //
-// Accuracy (tests/methods/plant_area_mesh_total_test.cpp, defaults, ideal
+// Accuracy (tests/methods/area/mesh_total_test.cpp, defaults, ideal
 // samples at ~ 1 point per mm²): always low, by two mechanisms measured
 // apart: the down-sampling strip along every margin (0.54 PointSpacing
 // wide) and the boundary smoothing (R² / (12 rho) on a margin of radius
@@ -29,9 +29,8 @@
 // (day 70), because this method does not denoise (the paper's MIE and MLS
 // come first).
 //
-// Cost: that of plant_mesh (0.12 s at 10k points, 0.51 s at 100k, 0.90 s
-// at 1M on a day-71 lettuce, 2 cores; PCL's greedy projection on the same
-// clouds: 0.28 s, 2.8 s, 32 s; tests/bench/plant_area_bench.cpp).
+// Cost: that of the mesh (plant_surface_mesh.hpp); the sum is linear in
+// its triangles.
 //
 // Preconditions: at least 3 points that are not collinear and not so sparse
 // that no triangle has its edges below TriEdgeLength.
@@ -40,16 +39,15 @@
 #include <span>
 
 #include "core/geometry.hpp"
+#include "methods/common/plant_point_selection.hpp"
+#include "methods/common/plant_surface_mesh.hpp"
 #include "methods/method.hpp"
-#include "methods/volume/plant_mesh.hpp"
 
 namespace tb {
 
-struct MeshTotalOptions : PlantMeshOptions {
-  // Labelled clouds: measure the leaves only, not the stem and petioles
-  // (plant_points.hpp). Ours; default false: lettuce-kinect measures the
-  // whole segmented plant.
-  bool blades_only = false;
+// The mesh's options, and which points of a labelled cloud it meshes.
+struct MeshTotalOptions : PlantMeshOptions, PlantPointOptions {
+  [[nodiscard]] static const OptionTable<MeshTotalOptions>& table();
 };
 
 struct MeshTotalResult {
@@ -57,9 +55,12 @@ struct MeshTotalResult {
   PlantMesh mesh;                // the mesh and what each step did
 };
 
-// Throws tb::Error naming area.mesh_total (plant_mesh's preconditions).
+// Throws tb::Error on options out of range, and naming area.mesh_total on
+// the mesh's preconditions. Measures `points` as given (blades_only is the
+// catalogue entry's choice of points from a labelled cloud).
 [[nodiscard]] MeshTotalResult area_mesh_total(std::span<const Vec3> points, const MeshTotalOptions& options = {});
 
-void register_area_mesh_total(MethodCatalogue& registry);
+// The catalogue entry (methods/catalogue.cpp).
+[[nodiscard]] Method area_mesh_total_method();
 
 }  // namespace tb

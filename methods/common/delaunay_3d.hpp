@@ -1,7 +1,7 @@
 // The 3-D Delaunay triangulation of a point set (CGAL, exact predicates),
 // as plain index arrays, so that the mesh and volume methods of
 // lettuce-kinect 2.4.2 and 2.6.3 need no CGAL header (performance.md: a CGAL
-// Delaunay unit costs ~20 s and 0.9 GiB to compile; only delaunay_3.cpp pays).
+// Delaunay unit costs ~20 s and 0.9 GiB to compile; only delaunay_3d.cpp pays).
 //
 // Thread safety: pure; concurrent calls are safe.
 #pragma once

@@ -1,7 +1,7 @@
 // lettuce-kinect 2.4.2 triangulation: down-sampling, minimum-enclosing-ball
 // triangles, abnormal-triangle filters, small components, three-edge holes,
-// boundary smoothing (plant_mesh.hpp says what each step is and why).
-#include "methods/volume/plant_mesh.hpp"
+// boundary smoothing (plant_surface_mesh.hpp says what each step is and why).
+#include "methods/common/plant_surface_mesh.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <fmt/format.h>
@@ -17,13 +17,15 @@
 
 #include "core/error.hpp"
 #include "methods/common/graph.hpp"
-#include "methods/volume/delaunay_3.hpp"
-#include "methods/volume/point_index.hpp"
+#include "methods/common/delaunay_3d.hpp"
+#include "methods/common/point_index.hpp"
 
 namespace tb {
 namespace {
 
-using volume_internal::PointIndex;
+// The k-d tree leaf size the meshes were made with (PointIndex: it decides
+// which of equidistant points a query meets first).
+constexpr int kLeafSize = 16;
 using Tri = std::array<std::uint32_t, 3>;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -119,7 +121,7 @@ struct EdgeFaces {
 };
 
 // Step 2: every triangle with edges < max_edge whose minimum enclosing ball
-// holds no other point strictly inside (plant_mesh.hpp: the non-obtuse ones
+// holds no other point strictly inside (plant_surface_mesh.hpp: the non-obtuse ones
 // are Delaunay facets; the obtuse ones come from the pair test).
 struct Candidates {
   std::vector<Tri> tris;          // vertices sorted ascending
@@ -132,7 +134,7 @@ struct Candidates {
 Candidates find_candidates(std::span<const Vec3> v, double max_edge, const std::string& method) {
   Candidates out;
   const double max_e2 = max_edge * max_edge;
-  const PointIndex index(v);
+  const PointIndex index(v, kLeafSize);
   const auto dt = delaunay_3(v);
   out.dimension = dt.dimension;
   std::vector<std::uint64_t> keys;
@@ -218,7 +220,7 @@ std::vector<Vec3> merge_close_points(std::span<const Vec3> points, double spacin
   // spacing, so that no merge joins points further apart than the pairwise
   // rounds would; their weighted centroid stands for them.
   {
-    const PointIndex index(sorted);
+    const PointIndex index(sorted, kLeafSize);
     std::vector<char> taken(sorted.size(), 0);
     for (std::size_t i = 0; i < sorted.size(); ++i) {
       if (taken[i]) continue;
@@ -243,7 +245,7 @@ std::vector<Vec3> merge_close_points(std::span<const Vec3> points, double spacin
     std::vector<Vec3> moved = reps;
     std::size_t merges = 0;
     {
-      const PointIndex index(reps);
+      const PointIndex index(reps, kLeafSize);
       for (std::uint32_t i = 0; i < reps.size(); ++i) {
         if (state[i] != kUntouched) continue;
         std::uint32_t best = i;
@@ -676,7 +678,7 @@ class Builder {
     return open;
   }
 
-  // Step 6 (plant_mesh.hpp): boundary vertices to the tent-weighted average
+  // Step 6 (plant_surface_mesh.hpp): boundary vertices to the tent-weighted average
   // of their loop within BoundarySmoothR of arc length; interior vertices
   // next to them half-way to their neighbours' average.
   void smooth_boundary(const std::vector<std::vector<std::uint32_t>>& loops) {
@@ -775,27 +777,61 @@ std::string PlantMeshStats::text() const {
       area_before_smoothing);
 }
 
-void check_plant_mesh_options(const PlantMeshOptions& o, const std::string& method) {
-  auto bad = [&](const char* key, double value, const char* range) {
-    fail_usage(fmt::format("{}: option {} must be in {}, got {}", method, key, range, value));
-  };
-  if (!(o.point_spacing >= 1e-5 && o.point_spacing <= 0.05)) bad("point_spacing", o.point_spacing, "[1e-05, 0.05] m");
-  if (!(o.tri_edge_length >= 1e-5 && o.tri_edge_length <= 0.2))
-    bad("tri_edge_length", o.tri_edge_length, "[1e-05, 0.2] m");
-  if (!(o.boundary_smooth_radius >= 0 && o.boundary_smooth_radius <= 0.2))
-    bad("boundary_smooth_radius", o.boundary_smooth_radius, "[0, 0.2] m");
-  if (!(o.perpendicular_deg >= 0 && o.perpendicular_deg <= 90))
-    bad("perpendicular_deg", o.perpendicular_deg, "[0, 90] deg");
-  if (!(o.normal_neighbours >= 5 && o.normal_neighbours <= 100))
-    bad("normal_neighbours", o.normal_neighbours, "[5, 100]");
-  if (!(o.overlap_fold_deg >= 0 && o.overlap_fold_deg <= 90)) bad("overlap_fold_deg", o.overlap_fold_deg, "[0, 90] deg");
-  if (!(o.min_component_area >= 0 && o.min_component_area <= 1))
-    bad("min_component_area", o.min_component_area, "[0, 1] m2");
-  if (!(o.max_hole_edges >= 0 && o.max_hole_edges <= 3)) bad("max_hole_edges", o.max_hole_edges, "[0, 3]");
+const OptionTable<PlantMeshOptions>& PlantMeshOptions::table() {
+  using O = PlantMeshOptions;
+  static const auto t =
+      OptionTable<O>()
+          .option("point_spacing", &O::point_spacing, Range::closed(1e-5, 0.05), "m",
+                  "PointSpacing: least distance between down-sampled points", "lettuce-kinect 2.4.2, Table 2")
+          .option("tri_edge_length", &O::tri_edge_length, Range::closed(1e-5, 0.2), "m",
+                  "TriEdgeLength: every triangle edge is shorter",
+                  "lettuce-kinect 2.4.2, Table 2 ('adjusted together' with PointSpacing)")
+          .option("boundary_smooth_radius", &O::boundary_smooth_radius, Range::closed(0.0, 0.2), "m",
+                  "BoundarySmoothR: smoothing range along the mesh boundary (0: none)", "lettuce-kinect 2.4.2, Table 2")
+          .option("perpendicular_deg", &O::perpendicular_deg, Range::closed(0.0, 90.0), "deg",
+                  "triangles further than this from the local surface normal are removed (90: off)",
+                  "ours: lettuce-kinect 2.4.2 names the filter, not its threshold; curvature over TriEdgeLength "
+                  "tilts a lettuce leaf's genuine triangles by < 25 deg, bridges between layers stand at > 75 deg")
+          .option("normal_neighbours", &O::normal_neighbours, Range::closed(5, 100), "count",
+                  "nearest points for the local surface normal (PCA)",
+                  "ours: a disk of ~ 2.3 PointSpacing, inside one leaf where leaves lie 5 mm apart")
+          .option("overlap_fold_deg", &O::overlap_fold_deg, Range::closed(0.0, 90.0), "deg",
+                  "two triangles on an edge opening by less than this overlap; one goes (0: off)",
+                  "ours: lettuce-kinect 2.4.2 names redundant paired triangles; genuine surfaces fold by much "
+                  "less at this scale (an opening of 30 deg is a 150 deg crease)")
+          .option("min_component_area", &O::min_component_area, Range::closed(0.0, 1.0), "m2",
+                  "components of less total area are removed",
+                  "ours: lettuce-kinect 2.4.2 says 'small total area'; 0.5 cm2 is a fifth of the smallest lettuce "
+                  "leaf at day 28, ~ 25 triangles at the default spacing")
+          .option("max_hole_edges", &O::max_hole_edges, Range::closed(0, 3), "count",
+                  "holes with at most this many edges are closed (0: off)", "lettuce-kinect 2.4.2: three-edge holes");
+  return t;
+}
+
+void PlantMeshStats::add_details(std::map<std::string, double>& d) const {
+  const auto put = [&](const char* key, std::size_t value) { d[std::string("mesh_") + key] = static_cast<double>(value); };
+  put("input_points", input_points);
+  put("merged_points", merged_points);
+  put("merge_rounds", merge_rounds);
+  put("candidates_nonobtuse", candidates_nonobtuse);
+  put("candidates_obtuse", candidates_obtuse);
+  put("removed_perpendicular", removed_perpendicular);
+  put("removed_redundant_pairs", removed_redundant_pairs);
+  put("removed_overlapping", removed_overlapping);
+  put("removed_multi_edge", removed_multi_edge);
+  put("removed_suspended", removed_suspended);
+  put("removed_multi_vertex", removed_multi_vertex);
+  put("removed_orientation", removed_orientation);
+  put("removed_small_components", removed_small_components);
+  put("components", components);
+  put("holes_filled", holes_filled);
+  put("holes_four_to_eight", holes_four_to_eight);
+  put("boundary_loops", boundary_loops);
+  d["mesh_area_before_smoothing_m2"] = area_before_smoothing;
 }
 
 PlantMesh plant_mesh(std::span<const Vec3> points, const PlantMeshOptions& options, const std::string& method) {
-  check_plant_mesh_options(options, method);
+  PlantMeshOptions::table().check(options);
   if (points.size() < 3) fail(fmt::format("{}: need at least 3 points, got {}", method, points.size()));
   for (const auto& p : points)
     if (!p.allFinite()) fail(fmt::format("{}: a point is not finite ({}, {}, {})", method, p.x(), p.y(), p.z()));

@@ -12,8 +12,9 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "harness/run.hpp"
+#include "methods/area/projected_grid.hpp"
 #include "methods/method.hpp"
-#include "methods/volume/projected_grid.hpp"
 #include "support/errors.hpp"
 #include "synthetic/analytic_leaf.hpp"
 #include "synthetic/plant.hpp"
@@ -159,7 +160,7 @@ TEST(PlantAreaProjectedGrid, VerticalTrianglesAndEmptyMeshesAddNothing) {
 // projected area is pi R² cos 40°. The grid adds nothing measurable to its
 // mesh's exact projection (< 0.2 %); the mesh's own losses (the
 // down-sampling strip and the boundary smoothing, -5.9 % of the area on
-// this disk, plant_area_mesh_total_test) project with it.
+// this disk, mesh_total_test.cpp) project with it.
 TEST(PlantAreaProjectedGrid, TiltedDiskProjectsItsMeshWithTheMeshsLosses) {
   EllipseLeafSpec e;
   e.semi_length = 0.05;
@@ -219,12 +220,13 @@ TEST(PlantAreaProjectedGrid, RegisteredMethodProjectsAlongTheSamplesUp) {
   s.frame.up = normal.normalized();
   const auto facing = m.measure(s, {});
   // Against the mesh of the unrotated points: the rotation changes which
-  // points merge (+-0.6 %, plant_area_mesh_total_test), the grid adds 0.2 %.
+  // points merge (+-0.6 %, mesh_total_test.cpp), the grid adds 0.2 %.
   EXPECT_NEAR(facing.values.at(Trait::ProjectedLeafArea) / r.mesh.mesh.area(), 1.0, 0.008);
   EXPECT_NE(facing.notes[1].find("rotated"), std::string::npos);
+  EXPECT_DOUBLE_EQ(facing.details.at("lattice_points") * 0.001 * 0.001, facing.values.at(Trait::ProjectedLeafArea));
   s.frame.up = Vec3::Zero();
-  EXPECT_EQ(message_of([&] { (void)m.measure(s, {}); }),
-            "area.projected_grid: the sample's up direction (0, 0, 0) is not a direction");
+  EXPECT_EQ(message_of([&] { (void)m.measure(s, {}); }), "the sample's up direction (0, 0, 0) is not a direction");
+  EXPECT_EQ(run_one(m, s, {}).error, "area.projected_grid: the sample's up direction (0, 0, 0) is not a direction");
   MethodCall bad;
   bad.settings["proj_area_precision"] = "0";
   s.frame.up = Vec3::UnitZ();

@@ -1,4 +1,6 @@
-#include "methods/volume/projected_grid.hpp"
+// area.projected_grid: the grid count of eq. 10 over the leaf mesh's
+// vertical projection (see projected_grid.hpp).
+#include "methods/area/projected_grid.hpp"
 
 #include <Eigen/Geometry>
 #include <fmt/format.h>
@@ -10,7 +12,6 @@
 #include <vector>
 
 #include "core/error.hpp"
-#include "methods/volume/plant_points.hpp"
 
 namespace tb {
 namespace {
@@ -90,8 +91,7 @@ GridArea projected_grid_area(const TriangleMesh& mesh, double spacing, const std
 std::string to_up_frame(std::vector<Vec3>& points, const Vec3& up) {
   const double n = up.norm();
   if (!(n > 0) || !up.allFinite())
-    fail_input(fmt::format("{}: the sample's up direction ({}, {}, {}) is not a direction", kId, up.x(), up.y(),
-                           up.z()));
+    fail_input(fmt::format("the sample's up direction ({}, {}, {}) is not a direction", up.x(), up.y(), up.z()));
   const Vec3 u = up / n;
   if (u.z() > 1.0 - 1e-15) return "projection along +z (the sample's up)";
   const Eigen::Matrix3d rot = Eigen::Quaterniond::FromTwoVectors(u, Vec3::UnitZ()).toRotationMatrix();
@@ -100,10 +100,18 @@ std::string to_up_frame(std::vector<Vec3>& points, const Vec3& up) {
                      u.x(), u.y(), u.z());
 }
 
+const OptionTable<ProjectedGridOptions>& ProjectedGridOptions::table() {
+  using O = ProjectedGridOptions;
+  static const auto t = OptionTable<O>()
+      .include(PlantMeshOptions::table())
+      .option("proj_area_precision", &O::proj_area_precision, Range::closed(1e-5, 0.05), "m",
+              "ProjAreaPrecision: spacing of the counting lattice", "lettuce-kinect 2.6.2, eq. 10, Table 2")
+      .include(PlantPointOptions::table());
+  return t;
+}
+
 ProjectedGridResult area_projected_grid(std::span<const Vec3> points, const ProjectedGridOptions& options) {
-  if (!(options.proj_area_precision >= 1e-5 && options.proj_area_precision <= 0.05))
-    fail_usage(fmt::format("{}: option proj_area_precision must be in [1e-05, 0.05] m, got {}", kId,
-                           options.proj_area_precision));
+  ProjectedGridOptions::table().check(options);
   ProjectedGridResult r;
   r.mesh = plant_mesh(points, options, kId);
   const auto g = projected_grid_area(r.mesh.mesh, options.proj_area_precision, kId);
@@ -112,34 +120,25 @@ ProjectedGridResult area_projected_grid(std::span<const Vec3> points, const Proj
   return r;
 }
 
-void register_area_projected_grid(MethodCatalogue& registry) {
-  static const OptionBinder<ProjectedGridOptions> binder = [] {
-    OptionBinder<ProjectedGridOptions> b;
-    bind_plant_mesh_options(b);
-    b.option("proj_area_precision", &ProjectedGridOptions::proj_area_precision, 1e-5, 0.05, "m",
-             "ProjAreaPrecision: spacing of the counting lattice", "lettuce-kinect 2.6.2, eq. 10, Table 2")
-        .option("blades_only", &ProjectedGridOptions::blades_only, 0, 1, "",
-                "labelled clouds: leaves only, without stem (1) and petioles (-5)", "ours");
-    return b;
-  }();
-  Method m;
-  m.id = kId;
-  m.level = Level::Plant;
-  m.traits = {Trait::ProjectedLeafArea};
-  m.citation = {"lettuce-kinect", "2.6.2, eq. 10"};
-  m.summary = "lattice points inside the leaf mesh's vertical projection x spacing²";
-  m.options = binder.specs();
-  m.measure = [](const Sample& s, const MethodCall& call) {
-    const auto o = binder.apply(kId, call.settings);
-    auto pts = plant_points(s.cloud, o.blades_only, kId);
-    const std::string frame_note = to_up_frame(pts.points, s.frame.up);
-    const auto r = area_projected_grid(pts.points, o);
-    Measurement out;
-    out.values[Trait::ProjectedLeafArea] = r.projected_leaf_area;
-    out.notes = {pts.note, frame_note, r.mesh.stats.text(), fmt::format("{} lattice points", r.grid_points)};
-    return out;
-  };
-  registry.add(std::move(m));
+Method area_projected_grid_method() {
+  return make_method<ProjectedGridOptions>(
+      {.id = kId,
+       .level = Level::Plant,
+       .traits = {Trait::ProjectedLeafArea},
+       .citation = {"lettuce-kinect", "2.6.2, eq. 10"},
+       .summary = "lattice points inside the leaf mesh's vertical projection x spacing²"},
+      [](const Sample& s, const ProjectedGridOptions& o) {
+        auto pts = plant_points(s.cloud, o.blades_only, kId);
+        const std::string frame_note = to_up_frame(pts.points, s.frame.up);
+        const auto r = area_projected_grid(pts.points, o);
+        Measurement out;
+        out.values[Trait::ProjectedLeafArea] = r.projected_leaf_area;
+        pts.add_details(out.details);
+        r.mesh.stats.add_details(out.details);
+        out.details["lattice_points"] = static_cast<double>(r.grid_points);
+        out.notes = {pts.note, frame_note};
+        return out;
+      });
 }
 
 }  // namespace tb

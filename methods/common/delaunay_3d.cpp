@@ -1,5 +1,5 @@
-// CGAL Delaunay_triangulation_3 behind delaunay_3.hpp's plain arrays.
-#include "methods/volume/delaunay_3.hpp"
+// CGAL Delaunay_triangulation_3 behind delaunay_3d.hpp's plain arrays.
+#include "methods/common/delaunay_3d.hpp"
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

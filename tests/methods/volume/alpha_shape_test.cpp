@@ -12,6 +12,7 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "harness/run.hpp"
 #include "methods/method.hpp"
 #include "methods/volume/alpha_shape.hpp"
 #include "methods/volume/convex_hull.hpp"
@@ -155,27 +156,26 @@ TEST(VolumeAlphaShape, OptimalAlphaGivesOneSolid) {
 
 TEST(VolumeAlphaShape, DegenerateInputAndOptionsNameTheMethod) {
   EXPECT_EQ(message_of([] { (void)volume_alpha_shape(std::vector<Vec3>(3, Vec3::Zero())); }),
-            "volume.alpha_shape: need at least 4 points, got 3");
+            "need at least 4 points, got 3");
   std::vector<Vec3> flat;
   for (int i = 0; i < 10; ++i)
     for (int j = 0; j < 10; ++j) flat.emplace_back(0.125 * i, 0.25 * j, 0.125 * i + 0.5 * j);
   EXPECT_EQ(message_of([&] { (void)volume_alpha_shape(flat); }),
-            "volume.alpha_shape: the 100 points are coplanar: no tetrahedron has volume");
+            "the 100 points are coplanar: no tetrahedron has volume");
   std::vector<Vec3> line;
   for (int i = 0; i < 10; ++i) line.emplace_back(0.01 * i, 0.0, 0.0);
   EXPECT_EQ(message_of([&] { (void)volume_alpha_shape(line); }),
-            "volume.alpha_shape: the 10 points are collinear: no tetrahedron has volume");
+            "the 10 points are collinear: no tetrahedron has volume");
   const auto ball = ball_volume(0.01, 100, 1);
   AlphaShapeOptions o;
   o.alpha = -1;
   EXPECT_EQ(message_of([&] { (void)volume_alpha_shape(ball, o); }),
-            "volume.alpha_shape: option alpha must be in [0, 100] m, got -1");
+            "option alpha = -1 is outside its valid range [0, 100]");
   EXPECT_EQ(message_of([&] { (void)alpha_shape_volumes(ball, {0.01, 0.0}); }),
-            "volume.alpha_shape: alpha must be > 0 m in a sweep, got 0");
+            "alpha must be > 0 m in a sweep, got 0");
   auto bad = ball;
   bad[7].x() = std::nan("");
-  EXPECT_EQ(message_of([&] { (void)volume_alpha_shape(bad); }).substr(0, 43),
-            "volume.alpha_shape: a point is not finite (");
+  EXPECT_EQ(message_of([&] { (void)volume_alpha_shape(bad); }).substr(0, 23), "a point is not finite (");
   const Method& m = builtin_methods().get("volume.alpha_shape");
   ASSERT_EQ(m.traits, std::vector<Trait>{Trait::VolumeEnvelope});
   Sample s;
@@ -183,4 +183,9 @@ TEST(VolumeAlphaShape, DegenerateInputAndOptionsNameTheMethod) {
   MethodCall call;
   call.settings["alpha"] = "200";
   EXPECT_NE(message_of([&] { (void)m.measure(s, call); }).find("alpha"), std::string::npos);
+  // What a user reads names the method.
+  s.cloud.points = flat;
+  EXPECT_EQ(run_one(m, s, {}).error, "volume.alpha_shape: the 100 points are coplanar: no tetrahedron has volume");
+  s.cloud.points = line;
+  EXPECT_EQ(run_one(m, s, {}).error, "volume.alpha_shape: the 10 points are collinear: no tetrahedron has volume");
 }

@@ -1,9 +1,10 @@
-// The leaf mesh of lettuce-kinect 2.4.2 (methods/volume/plant_mesh.hpp),
+// The leaf mesh of lettuce-kinect 2.4.2 (methods/common/plant_surface_mesh.hpp),
 // step by step: the down-sampling against a brute-force pair check, the
 // minimum-enclosing-ball triangles against a brute-force enumeration of every
 // triple, and the mesh the filters leave (short edges, a consistently
 // oriented manifold, nothing but candidates and three-edge fills), then the
-// option checks. The areas it gives are tested in plant_area_mesh_total_test.
+// option checks. The areas it gives are tested in
+// tests/methods/area/mesh_total_test.cpp.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,7 +17,8 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
-#include "methods/volume/plant_mesh.hpp"
+#include "harness/run.hpp"
+#include "methods/common/plant_surface_mesh.hpp"
 #include "support/errors.hpp"
 #include "synthetic/analytic_leaf.hpp"
 
@@ -38,8 +40,9 @@ std::vector<Vec3> saddle_patch(std::size_t n, double side, double noise, std::ui
 }
 
 // The minimum enclosing ball of a triangle, written out independently of
-// plant_mesh.cpp: the diametral ball of the longest edge when the opposite
-// angle is 90° or more, else the circumscribed ball (centre in the plane).
+// plant_surface_mesh.cpp: the diametral ball of the longest edge when the
+// opposite angle is 90° or more, else the circumscribed ball (centre in the
+// plane).
 std::pair<Vec3, double> enclosing_ball(const Vec3& a, const Vec3& b, const Vec3& c) {
   const std::array<Vec3, 3> v{a, b, c};
   for (int k = 0; k < 3; ++k) {
@@ -80,7 +83,7 @@ std::vector<std::array<std::uint32_t, 3>> brute_force_min_ball_triangles(const s
 // distance s would need 0.87 s², random sequential adsorption of disks of
 // diameter s jams at 1.44 s²): merging centroids leaves gaps between s and
 // 1.65 s.
-TEST(VolumePlantMesh, MergedPointsAreSpacingApartInAnyInputOrder) {
+TEST(PlantSurfaceMesh, MergedPointsAreSpacingApartInAnyInputOrder) {
   const auto pts = saddle_patch(20000, 0.06, 0.0003, 3);
   const double s = 0.002;
   std::size_t rounds = 0;
@@ -111,7 +114,7 @@ TEST(VolumePlantMesh, MergedPointsAreSpacingApartInAnyInputOrder) {
 // Against every triple of 160 points on a noisy saddle (so that the 3-D
 // Delaunay path, the obtuse pair test and the non-Delaunay obtuse triangles
 // all occur), and on a flat set (the 2-D Delaunay path).
-TEST(VolumePlantMesh, MinBallTrianglesAreExactlyTheBruteForceSet) {
+TEST(PlantSurfaceMesh, MinBallTrianglesAreExactlyTheBruteForceSet) {
   for (const double noise : {0.0, 0.0008}) {
     auto pts = saddle_patch(160, 0.03, noise, 5);
     if (noise == 0.0)
@@ -130,7 +133,7 @@ TEST(VolumePlantMesh, MinBallTrianglesAreExactlyTheBruteForceSet) {
 // component), no triangle twice; and every triangle is a step-2 candidate
 // (empty minimum enclosing ball among the merged points) except the
 // three-edge fills.
-TEST(VolumePlantMesh, FilteredMeshIsAnOrientedManifoldOfCandidates) {
+TEST(PlantSurfaceMesh, FilteredMeshIsAnOrientedManifoldOfCandidates) {
   EllipseLeafSpec e;
   e.semi_length = 0.08;
   e.semi_width = 0.04;
@@ -176,27 +179,37 @@ TEST(VolumePlantMesh, FilteredMeshIsAnOrientedManifoldOfCandidates) {
   EXPECT_EQ(pm.stats.components, 1u);
 }
 
-TEST(VolumePlantMesh, OptionsOutOfRangeNameTheMethodAndTheField) {
+// The options' table checks a filled-in struct (plant_mesh does, first);
+// what a user reads for a --set value names the method.
+TEST(PlantSurfaceMesh, OptionsOutOfRangeNameTheFieldAndTheValue) {
   auto err = [](auto set) {
     PlantMeshOptions o;
     set(o);
-    return message_of([&] { check_plant_mesh_options(o, "area.mesh_total"); });
+    return message_of([&] { PlantMeshOptions::table().check(o); });
   };
   EXPECT_EQ(err([](auto& o) { o.point_spacing = 0; }),
-            "area.mesh_total: option point_spacing must be in [1e-05, 0.05] m, got 0");
+            "option point_spacing = 0 is outside its valid range [1e-05, 0.05]");
   EXPECT_EQ(err([](auto& o) { o.tri_edge_length = 0.5; }),
-            "area.mesh_total: option tri_edge_length must be in [1e-05, 0.2] m, got 0.5");
+            "option tri_edge_length = 0.5 is outside its valid range [1e-05, 0.2]");
   EXPECT_EQ(err([](auto& o) { o.boundary_smooth_radius = -1; }),
-            "area.mesh_total: option boundary_smooth_radius must be in [0, 0.2] m, got -1");
+            "option boundary_smooth_radius = -1 is outside its valid range [0, 0.2]");
   EXPECT_EQ(err([](auto& o) { o.perpendicular_deg = 91; }),
-            "area.mesh_total: option perpendicular_deg must be in [0, 90] deg, got 91");
+            "option perpendicular_deg = 91 is outside its valid range [0, 90]");
   EXPECT_EQ(err([](auto& o) { o.normal_neighbours = 2; }),
-            "area.mesh_total: option normal_neighbours must be in [5, 100], got 2");
+            "option normal_neighbours = 2 is outside its valid range [5, 100]");
   EXPECT_EQ(err([](auto& o) { o.overlap_fold_deg = std::nan(""); }),
-            "area.mesh_total: option overlap_fold_deg must be in [0, 90] deg, got nan");
+            "option overlap_fold_deg = nan is outside its valid range [0, 90]");
   EXPECT_EQ(err([](auto& o) { o.min_component_area = 2; }),
-            "area.mesh_total: option min_component_area must be in [0, 1] m2, got 2");
-  EXPECT_EQ(err([](auto& o) { o.max_hole_edges = 4; }),
-            "area.mesh_total: option max_hole_edges must be in [0, 3], got 4");
+            "option min_component_area = 2 is outside its valid range [0, 1]");
+  EXPECT_EQ(err([](auto& o) { o.max_hole_edges = 4; }), "option max_hole_edges = 4 is outside its valid range [0, 3]");
   EXPECT_EQ(err([](auto&) {}), "no error");
+  PlantMeshOptions bad;
+  bad.point_spacing = 0;
+  const std::vector<Vec3> three = {Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY()};
+  EXPECT_EQ(message_of([&] { (void)plant_mesh(three, bad, "area.mesh_total"); }),
+            "option point_spacing = 0 is outside its valid range [1e-05, 0.05]");
+  Sample s;
+  s.cloud.points = three;
+  EXPECT_EQ(run_one(builtin_methods().get("area.mesh_total"), s, {.settings = {{"point_spacing", "0"}}}).error,
+            "area.mesh_total: option point_spacing = 0 is outside its valid range [1e-05, 0.05]");
 }
