@@ -25,6 +25,7 @@
 using namespace tb;
 using tb::test::cubic_lattice;
 using tb::test::ball_volume;
+using tb::test::lettuce_organ_samples;
 using tb::test::message_of;
 
 namespace {
@@ -120,15 +121,7 @@ TEST(VolumeAlphaShape, SingleSidedLeafEnclosesOnlyItsNoiseSlab) {
 // air around it: 40 % of the envelope; 79 % at 5 cm. (At 1 point per mm²
 // the same sweep gives 0.8 %, 40.7 %, 79.8 %; it takes 7 s there.)
 TEST(VolumeAlphaShape, LettuceSweepRisesFromAShellToTheEnvelope) {
-  Rng rng(7 + 71);
-  const auto plant = build_plant(random_plant_spec({PlantKind::Lettuce, 71, 0}, rng));
-  std::vector<char> keep(plant.scene.face_label.size());
-  for (std::size_t f = 0; f < keep.size(); ++f) {
-    const int l = plant.scene.face_label[f];
-    keep[f] = organ::is_leaf(l) || l == organ::stem || l == organ::petiole ? 1 : 0;
-  }
-  std::vector<std::int32_t> faces;
-  const auto cloud = sample_faces(plant.scene, 2.5e5, 3, faces, &keep);
+  const auto [plant, cloud] = lettuce_organ_samples(71, 2.5e5);
   const double envelope = plant.truth.at(Trait::VolumeEnvelope);
   const auto v = alpha_shape_volumes(cloud.points, {0.002, 0.02, 0.05, 2.0});
   EXPECT_LT(v[0] / envelope, 0.01);

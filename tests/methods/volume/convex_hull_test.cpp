@@ -26,9 +26,11 @@
 #include "synthetic/plant.hpp"
 #include "synthetic/sensor_ideal.hpp"
 #include "support/quiet_stderr.hpp"
+#include "support/volume_shapes.hpp"
 
 using namespace tb;
 using tb::test::QuietStderr;
+using tb::test::lettuce_organ_samples;
 using tb::test::message_of;
 
 namespace {
@@ -163,15 +165,7 @@ TEST(VolumeConvexHull, SphereFallsShortAsAnInscribedPolyhedronMustAndMatchesQhul
 // fall short, by the sampling's miss at the extreme vertices: -0.6 % on a
 // day-71 lettuce at 1 point per mm².
 TEST(VolumeConvexHull, LettuceFallsJustShortOfItsEnvelope) {
-  Rng rng(7 + 71);
-  const auto plant = build_plant(random_plant_spec({PlantKind::Lettuce, 71, 0}, rng));
-  std::vector<char> keep(plant.scene.face_label.size());
-  for (std::size_t f = 0; f < keep.size(); ++f) {
-    const int l = plant.scene.face_label[f];
-    keep[f] = organ::is_leaf(l) || l == organ::stem || l == organ::petiole ? 1 : 0;
-  }
-  std::vector<std::int32_t> faces;
-  const auto cloud = sample_faces(plant.scene, 1e6, 3, faces, &keep);
+  const auto [plant, cloud] = lettuce_organ_samples(71, 1e6);
   const double truth = plant.truth.at(Trait::VolumeEnvelope);
   const double v = volume_convex_hull(cloud.points).volume;
   EXPECT_LE(v, truth * (1 + 1e-9));

@@ -29,6 +29,7 @@
 using namespace tb;
 using tb::test::cubic_lattice;
 using tb::test::ball_volume;
+using tb::test::lettuce_organ_samples;
 using tb::test::message_of;
 
 namespace {
@@ -221,15 +222,7 @@ TEST(VolumeTetraGrid, OnLeavesItMeasuresAShellNotTissue) {
 // (the paper's fitted models) absorbs. On noisy scans the shell thickens
 // with the noise (see the header).
 TEST(VolumeTetraGrid, LettuceMeasuresItsShellAgainstTheTissueVolume) {
-  Rng rng(7 + 28);
-  const auto plant = build_plant(random_plant_spec({PlantKind::Lettuce, 28, 0}, rng));
-  std::vector<char> keep(plant.scene.face_label.size());
-  for (std::size_t f = 0; f < keep.size(); ++f) {
-    const int l = plant.scene.face_label[f];
-    keep[f] = organ::is_leaf(l) || l == organ::stem || l == organ::petiole ? 1 : 0;
-  }
-  std::vector<std::int32_t> faces;
-  const auto cloud = sample_faces(plant.scene, 1e6, 3, faces, &keep);
+  const auto [plant, cloud] = lettuce_organ_samples(28, 1e6);
   const double tissue = plant.truth.at(Trait::VolumeTissue);
   TetraGridOptions delaunay;
   delaunay.tetrahedra = 0;
