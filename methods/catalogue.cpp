@@ -1,14 +1,17 @@
 // Every built-in method, one line each. A method `fam.name` lives in
 // methods/fam/name.{hpp,cpp} and is tested in
-// tests/methods/fam/name_test.cpp (tests/methods/catalogue_test.cpp checks
-// both). Listed explicitly: no self-registration through global
+// tests/methods/fam/name_test.cpp (tests/methods/catalogue_layout_test.cpp
+// checks both). Listed explicitly: no self-registration through global
 // constructors, which linkers drop from static libraries.
-#include <fmt/format.h>
-
 #include "methods/angle/pca_normal.hpp"
 #include "methods/angle/ransac_plane.hpp"
 #include "methods/angle/skeleton.hpp"
 #include "methods/area/boundary_polygon.hpp"
+#include "methods/area/facet_delaunay.hpp"
+#include "methods/area/gpt_mesh.hpp"
+#include "methods/area/mesh_total.hpp"
+#include "methods/area/projected_grid.hpp"
+#include "methods/area/projection_2d.hpp"
 #include "methods/height/absolute_plant_bottom.hpp"
 #include "methods/height/absolute_soil.hpp"
 #include "methods/height/extent.hpp"
@@ -22,15 +25,15 @@
 #include "methods/lw/geodesic_dijkstra.hpp"
 #include "methods/lw/geodesic_dijkstra_smoothed.hpp"
 #include "methods/lw/pca_box.hpp"
-#include "methods/method.hpp"
+#include "methods/perimeter/boundary_edges.hpp"
 #include "methods/stem/ransac_ellipse.hpp"
 #include "methods/stem/slice_ellipse.hpp"
+#include "methods/volume/alpha_shape.hpp"
+#include "methods/volume/convex_hull.hpp"
+#include "methods/volume/tetra_grid.hpp"
+#include "methods/method.hpp"
 
 namespace tb {
-
-// Transitional (issue 12): families not yet converted register from their own files.
-void register_area_leaf_methods(MethodCatalogue& catalogue);
-void register_area_plant_methods(MethodCatalogue& catalogue);
 
 const MethodCatalogue& builtin_methods() {
   static const MethodCatalogue catalogue = [] {
@@ -38,15 +41,24 @@ const MethodCatalogue& builtin_methods() {
     c.add(lw_pca_box_method());
     c.add(lw_cross_section_method());
     c.add(lw_cutting_plane_method());
-    c.add(lw_boundary_polygon_method());
     c.add(lw_chord_method());
+    c.add(lw_boundary_polygon_method());
     c.add(lw_geodesic_dijkstra_method());
     c.add(lw_geodesic_astar_method());
     c.add(lw_geodesic_dijkstra_smoothed_method());
     c.add(angle_pca_normal_method());
-    c.add(area_boundary_polygon_method());
     c.add(angle_ransac_plane_method());
     c.add(angle_skeleton_method());
+    c.add(area_gpt_mesh_method());
+    c.add(area_projection_2d_method());
+    c.add(area_facet_delaunay_method());
+    c.add(area_boundary_polygon_method());
+    c.add(area_mesh_total_method());
+    c.add(area_projected_grid_method());
+    c.add(perimeter_boundary_edges_method());
+    c.add(volume_tetra_grid_method());
+    c.add(volume_convex_hull_method());
+    c.add(volume_alpha_shape_method());
     c.add(height_relative_method());
     c.add(height_absolute_soil_method());
     c.add(height_absolute_plant_bottom_method());
@@ -54,8 +66,6 @@ const MethodCatalogue& builtin_methods() {
     c.add(height_extent_method());
     c.add(stem_slice_ellipse_method());
     c.add(stem_ransac_ellipse_method());
-    register_area_leaf_methods(c);
-    register_area_plant_methods(c);
     return c;
   }();
   return catalogue;
