@@ -8,6 +8,8 @@
 //   DIR/sweeps/<name>/   sweep.csv and plots; runs/<parameter>_<value>/ the
 //                        dataset and run of each value
 //   DIR/report.md        the experiment's report: paper beside ours, sweep plots
+// (reading: harness/experiment_spec.cpp; the report's sections:
+// harness/experiment_report.cpp; the commit it names: harness/provenance.hpp)
 //
 // File format (YAML; every key but name and preset optional):
 //   name: eggplant-lw
@@ -159,9 +161,5 @@ struct ExperimentContext {
 // Runs everything and writes DIR as described above; returns the report text.
 std::string run_experiment(const ExperimentSpec& spec, const std::filesystem::path& out,
                            const ExperimentContext& context);
-
-// The commit the binary was built from, read from the source tree at run
-// time ("unknown" outside a git checkout); reports print it for replay.
-[[nodiscard]] std::string source_commit();
 
 }  // namespace tb

@@ -86,6 +86,41 @@ TEST(Experiment, FilesAreReadStrictly) {
   EXPECT_THROW((void)read_experiment(d.path() / "missing.yaml"), Error);
 }
 
+// Every reading error names the file, the line and the key (the line of the
+// value, or of the mapping that lacks a required key).
+TEST(Experiment, ErrorsNameFileLineAndKey) {
+  tb::test::TempDir d;
+  const auto at = [&](const std::string& name, const std::string& text) {
+    const auto file = write(d, name, text);
+    return std::make_pair(file.string(), message_of([&] { (void)read_experiment(file); }));
+  };
+  {
+    const auto [file, message] = at("a.yaml", "name: x\npreset: eggplant-kinect\ncount: many\n");
+    EXPECT_EQ(message, "experiment: " + file + ":3: count: cannot read 'many' as an integer");
+  }
+  {
+    const auto [file, message] = at("b.yaml", "name: x\npreset: eggplant-kinect\nsweeps:\n  - name: s\n"
+                                              "    parameter: noise_mm\n    values: [1]\n    colour: red\n");
+    EXPECT_EQ(message, "experiment: " + file + ":7: sweeps.colour: unknown key");
+  }
+  {
+    const auto [file, message] = at("c.yaml", "name: x\npreset: eggplant-kinect\nsweeps:\n  - name: s\n"
+                                              "    parameter: wind\n    values: [1]\n");
+    EXPECT_EQ(message, "experiment: " + file + ":5: sweeps.s.parameter: 'wind' (known: noise_mm, density_per_mm2, "
+                                               "keep_fraction, option)");
+  }
+  {
+    const auto [file, message] = at("d.yaml", "name: x\n\npreset: tomato\n");
+    EXPECT_EQ(message.rfind("experiment: " + file + ":3: preset: unknown preset 'tomato'", 0), 0u) << message;
+  }
+  {
+    const auto [file, message] = at("e.yaml", "name: x\npreset: eggplant-kinect\nrows:\n  - file: t.csv\n"
+                                              "    methods: {leaf_length: lw.pca_box}\n    unit: furlong\n");
+    EXPECT_EQ(message.rfind("experiment: " + file + ":6: rows.unit: unknown unit 'furlong' (known: m, cm, mm", 0), 0u)
+        << message;
+  }
+}
+
 TEST(Experiment, SmallExperimentEndToEnd) {
   tb::test::TempDir d;
   const auto tables = d.folder("tables");

@@ -1,0 +1,466 @@
+// The sections of an experiment's report (experiment_report.hpp): markdown
+// built from our run and the paper-table CSVs the experiment file names.
+#include "harness/experiment_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <limits>
+#include <optional>
+#include <set>
+
+#include "core/atomic_file.hpp"
+#include "core/csv.hpp"
+#include "core/error.hpp"
+#include "core/format.hpp"
+#include "core/units.hpp"
+#include "harness/calibration.hpp"
+#include "harness/metrics.hpp"
+#include "harness/outputs.hpp"
+
+namespace tb::internal {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// Report tables: four significant digits, "–" for a missing value.
+std::string num(double v) { return format_significant(v, 4); }
+
+// The CSV's value of column `name` in `row`, or "".
+std::string cell(const CsvTable& t, const std::vector<std::string>& row, std::string_view name) {
+  const int c = t.column(name);
+  return c < 0 ? std::string() : row[static_cast<std::size_t>(c)];
+}
+
+// A row of another species than the preset's (the CSV's species column, where
+// it has one) is not ours to compare.
+bool other_species(const CsvTable& t, const std::vector<std::string>& row, std::string_view species) {
+  const std::string sp = cell(t, row, "species");
+  return !sp.empty() && sp != species;
+}
+
+// Our trait id for a CSV trait name (`traits` maps the names that differ).
+std::string our_trait(const std::map<std::string, std::string>& traits, const std::string& csv_trait) {
+  const auto t = traits.find(csv_trait);
+  return t == traits.end() ? csv_trait : t->second;
+}
+
+// The method `methods` names for a CSV trait, or for our trait; nullopt for a
+// trait the experiment does not measure.
+std::optional<std::string> method_of(const std::map<std::string, std::string>& methods, const std::string& csv_trait,
+                                     const std::string& trait) {
+  if (auto m = methods.find(csv_trait); m != methods.end()) return m->second;
+  if (auto m = methods.find(trait); m != methods.end()) return m->second;
+  return std::nullopt;
+}
+
+// "sample_{sample}" with {col} replaced by the row's cells.
+std::string expand(const std::string& pattern, const CsvTable& t, const std::vector<std::string>& row,
+                   const std::string& file) {
+  std::string out;
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '{') {
+      out += pattern[i];
+      continue;
+    }
+    const auto close = pattern.find('}', i);
+    if (close == std::string::npos) fail_input(fmt::format("experiment: group pattern '{}' has an open brace", pattern));
+    const std::string col = pattern.substr(i + 1, close - i - 1);
+    if (t.column(col) < 0) fail_input(fmt::format("experiment: {} has no column '{}' (group pattern '{}')", file, col, pattern));
+    out += cell(t, row, col);
+    i = close;
+  }
+  return out;
+}
+
+// SI per unit of a published table's values ("cm" -> 0.01, "cm2" -> 1e-4).
+double si_per_published_unit(const std::string& unit, const std::string& file) {
+  return si_per_unit(unit, "published table " + file);
+}
+
+// Leaf area accuracy of one row, %, mvs-ornamentals eq. 7 (per leaf).
+double row_value(const ResultRow& r, const std::string& metric) {
+  const double t = *r.truth, e = *r.estimate;
+  if (metric == "laa") return 100.0 * (1.0 - std::abs(e - t) / t);
+  if (metric == "mape") return 100.0 * std::abs(e - t) / t;
+  return kNan;
+}
+
+// Units per SI of a fitted quantity's length-based unit (rmse_unit: "cm2" ->
+// 1e4); NaN for another unit (g), whose fit is not ours to redo.
+double per_si_of_fit_unit(const std::string& unit) {
+  const UnitInfo* u = find_unit(unit);
+  return u && u->length_power > 0 ? 1.0 / u->si_per_unit : kNan;
+}
+
+}  // namespace
+
+std::string segmentation_table(const PipelineResult& r) {
+  std::string md;
+  // Leaf pipelines (and plant pipelines without a leaf segmentation) have
+  // nothing to match: no table unless a plant was scored or stopped.
+  if (std::none_of(r.plants.begin(), r.plants.end(),
+                   [](const PlantRecord& p) { return p.segmentation.has_value() || !p.ok; }))
+    return md;
+  for (const auto& p : r.plants) {
+    if (md.empty())
+      md = "\n## Segmentation per plant (harness/organ_match.hpp rules)\n\n| plant | group | status | leaves found / "
+           "true | predicted | leaf precision | leaf recall | stem precision | stem recall |\n| --- | --- | --- | "
+           "---: | ---: | ---: | ---: | ---: | ---: |\n";
+    if (!p.segmentation) {
+      md += fmt::format("| {} | {} | {} | | | | | | |\n", p.plant_id, p.group, p.ok ? "not scored" : "stopped: " + p.error);
+      continue;
+    }
+    const auto& g = *p.segmentation;
+    md += fmt::format("| {} | {} | ok | {}/{} | {} | {} | {} | {} | {} |\n", p.plant_id, p.group, g.leaves_found,
+                      g.leaves_true, g.leaves_predicted, format_fixed(g.leaf_precision, 3),
+                      format_fixed(g.leaf_recall, 3), format_fixed(g.stem_precision, 3),
+                      format_fixed(g.stem_recall, 3));
+  }
+  return md;
+}
+
+// Rotation and translation RMS / max over the views and the point RMS, with
+// the value before the step where the stage reports one (reg.icp).
+std::string registration_table(const PipelineResult& r) {
+  std::string md;
+  const auto value = [](const StageRecord& s, const std::string& key) {
+    const auto it = s.report.values.find(key);
+    return it == s.report.values.end() ? kNan : it->second;
+  };
+  const auto pair = [](double before, double after, double scale, int digits) {
+    if (!std::isfinite(after)) return std::string("–");
+    if (!std::isfinite(before)) return format_fixed(after * scale, digits);
+    return format_fixed(before * scale, digits) + " → " + format_fixed(after * scale, digits);
+  };
+  for (const auto& s : r.stages) {
+    if (!s.ok || !s.report.values.contains("rotation_rms_deg")) continue;
+    if (md.empty())
+      md = "\n## Registration residual against the true poses (per plant; before → after where the step refines)\n\n"
+           "| plant | step | views | rotation RMS ° | rotation max ° | translation RMS mm | translation max mm | "
+           "point RMS mm |\n| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    md += fmt::format("| {} | {} {} | {} | {} | {} | {} | {} | {} |\n", s.plant_id, s.step + 1, s.stage,
+                      format_fixed(value(s, "views"), 0),
+                      pair(value(s, "rotation_rms_deg_before"), value(s, "rotation_rms_deg"), 1.0, 3),
+                      pair(value(s, "rotation_max_deg_before"), value(s, "rotation_max_deg"), 1.0, 3),
+                      pair(value(s, "translation_rms_before"), value(s, "translation_rms"), 1e3, 2),
+                      pair(value(s, "translation_max_before"), value(s, "translation_max"), 1e3, 2),
+                      pair(value(s, "point_rms_before"), value(s, "point_rms"), 1e3, 2));
+  }
+  return md;
+}
+
+// A per-item table: the paper's rows (its items, truth, estimate, error)
+// and, beside them, ours in sample order (our items are other plants and
+// leaves: the layout compares, the rows do not pair), per method and trait,
+// with the mean relative error of each side at the foot.
+std::string rows_section(const ExperimentSpec& e, const RowsSpec& spec, const Configured& main,
+                         const ExperimentContext& ctx) {
+  const CsvTable table = read_csv(ctx.paper_tables / spec.file);
+  const auto need = [&](const std::string& col) {
+    if (!col.empty() && table.column(col) < 0)
+      fail_input(fmt::format("experiment {}: {} has no column '{}'", e.name, spec.file, col));
+  };
+  for (const auto& c : spec.item) need(c);
+  need(spec.unit_column);
+  if (spec.trait.empty()) need("trait");
+  struct PaperRow {
+    std::string item, truth, estimate, error;
+  };
+  struct Series {
+    std::string method, trait, unit;
+    std::vector<PaperRow> rows;
+  };
+  std::vector<Series> series;
+  const auto add = [&](const std::string& method, const std::string& trait, const std::string& unit, PaperRow row) {
+    auto it = std::find_if(series.begin(), series.end(),
+                           [&](const Series& s) { return s.method == method && s.trait == trait; });
+    if (it == series.end()) it = series.insert(series.end(), Series{method, trait, unit, {}});
+    it->rows.push_back(std::move(row));
+  };
+  const auto relative = [&](double truth, double estimate) {
+    return spec.absolute ? std::abs(estimate - truth) : 100.0 * std::abs(estimate - truth) / std::abs(truth);
+  };
+  const std::string species(find_preset(e.preset).species);
+  const auto paper_error = [&](const std::vector<std::string>& row, const std::string& est_col,
+                               const std::string& err_col) {
+    if (!err_col.empty())
+      if (std::string printed = cell(table, row, err_col); !printed.empty()) return printed;
+    const std::string ts = spec.truth.empty() ? "" : cell(table, row, spec.truth);
+    const std::string vs = est_col.empty() ? "" : cell(table, row, est_col);
+    if (ts.empty() || vs.empty()) return std::string();
+    const double t = std::atof(ts.c_str()), v = std::atof(vs.c_str());
+    return t != 0.0 || spec.absolute ? format_fixed(relative(t, v), 2) : std::string();
+  };
+  const auto text = [&](const std::vector<std::string>& row, const std::string& col) {
+    return col.empty() ? std::string("–") : cell(table, row, col);
+  };
+  for (const auto& row : table.rows) {
+    if (other_species(table, row, species)) continue;
+    std::string item;
+    for (const auto& c : spec.item) item += (item.empty() ? "" : " / ") + cell(table, row, c);
+    const std::string unit = spec.unit_column.empty() ? spec.unit : cell(table, row, spec.unit_column);
+    (void)si_per_published_unit(unit, spec.file);
+    if (!spec.columns.empty()) {
+      for (const auto& [method, cols] : spec.columns) {
+        need(cols.first);
+        need(cols.second);
+        add(method, spec.trait, unit,
+            {item, text(row, spec.truth), text(row, cols.first), paper_error(row, cols.first, cols.second)});
+      }
+      continue;
+    }
+    need(spec.truth);
+    need(spec.estimate);
+    need(spec.error);
+    const std::string csv_trait = spec.trait.empty() ? cell(table, row, "trait") : spec.trait;
+    const std::string trait = our_trait(spec.traits, csv_trait);
+    const auto method = method_of(spec.methods, csv_trait, trait);
+    if (!method) continue;  // a trait this experiment does not measure
+    add(*method, trait, unit,
+        {item, text(row, spec.truth), text(row, spec.estimate), paper_error(row, spec.estimate, spec.error)});
+  }
+  std::string md = fmt::format("\n## {} ({}): the paper's rows beside ours\n\nOur items are other plants (and "
+                               "leaves) than the paper's: the columns compare, the rows do not pair. Ours in sample "
+                               "order (leaf rows: the matched leaves, by plant and leaf); {} (computed for a paper row that prints none).\n",
+                               spec.title, spec.file,
+                               spec.absolute ? "difference = |estimate - truth|" : "error = |estimate - truth| / truth");
+  for (const auto& s : series) {
+    const auto trait = find_trait(s.trait);
+    if (!trait) fail_input(fmt::format("experiment {}: {}: unknown trait '{}'", e.name, spec.file, s.trait));
+    const double scale = si_per_published_unit(s.unit, spec.file);
+    std::vector<const ResultRow*> ours;
+    for (const auto& r : main.run.rows)
+      if (r.method == s.method && r.trait == *trait && r.ok && r.truth && r.estimate && (spec.absolute || *r.truth != 0.0))
+        ours.push_back(&r);
+    std::stable_sort(ours.begin(), ours.end(),
+                     [](const ResultRow* a, const ResultRow* b) { return a->sample_id < b->sample_id; });
+    const std::string err = spec.absolute ? fmt::format("difference {}", s.unit) : std::string("error %");
+    md += fmt::format("\n### `{}` {} ({})\n\n| paper: {} | truth | estimate | {} | ours: sample | truth | "
+                      "estimate | {} |\n| --- | ---: | ---: | ---: | --- | ---: | ---: | ---: |\n",
+                      s.method, s.trait, s.unit, spec.item.empty() ? std::string("row") : fmt::format("{}", fmt::join(spec.item, " / ")),
+                      err, err);
+    double paper_sum = 0.0, our_sum = 0.0;
+    std::size_t paper_n = 0;
+    for (std::size_t k = 0; k < std::max(s.rows.size(), ours.size()); ++k) {
+      std::string left = "| | | | ", right = "| | | | |";
+      if (k < s.rows.size()) {
+        const auto& p = s.rows[k];
+        left = fmt::format("| {} | {} | {} | {} ", p.item, p.truth, p.estimate, p.error);
+        if (!p.error.empty()) paper_sum += std::atof(p.error.c_str()), ++paper_n;
+      }
+      if (k < ours.size()) {
+        const auto& r = *ours[k];
+        const double err = relative(*r.truth, *r.estimate) / (spec.absolute ? scale : 1.0);
+        our_sum += err;
+        right = fmt::format("| {} | {} | {} | {} |", r.sample_id, num(*r.truth / scale), num(*r.estimate / scale),
+                            format_fixed(err, 2));
+      }
+      md += left + right + "\n";
+    }
+    md += fmt::format("| **mean** | | | **{}** | **{} rows** | | | **{}** |\n",
+                      paper_n ? format_fixed(paper_sum / static_cast<double>(paper_n), 2) : "–", ours.size(),
+                      ours.empty() ? "–" : format_fixed(our_sum / static_cast<double>(ours.size()), 2));
+  }
+  if (series.empty()) md += "\nNone of the table's traits is measured here.\n";
+  return md;
+}
+
+std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
+                              const ExperimentContext& ctx) {
+  const CsvTable table = read_csv(ctx.paper_tables / p.file);
+  if ((table.column("method") < 0 && p.methods.empty()) || table.column(p.column) < 0 ||
+      (p.trait.empty() && table.column("trait") < 0))
+    fail_input(fmt::format("experiment {}: {} needs columns method (or published.methods), {}{}", e.name, p.file,
+                           p.column, p.trait.empty() ? ", trait (or published.trait)" : ""));
+  const std::string species(find_preset(e.preset).species);
+  std::vector<SummaryRow> by_group;
+  if (!p.group.empty()) {
+    BootstrapOptions bo;
+    bo.resamples = e.bootstrap;
+    bo.seed = e.seed;
+    by_group = summarize(main.run, bo, true);
+  }
+  std::string md = fmt::format("\n## Against the paper ({}, `{}`)\n\n", p.file, p.metric);
+  if (!p.group.empty()) md += "Per group of samples (the paper's samples are our groups; its leaves are not ours, so "
+                              "only the group figures compare).\n\n";
+  md += fmt::format("| method | trait |{} published {} | ours {} [95 % CI] | r2_identity | MAPE % | RMSE | bias | n |\n"
+                    "| --- | --- |{} ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
+                    p.group.empty() ? "" : " group |", p.metric, p.metric, p.group.empty() ? "" : " --- |");
+  std::set<std::string> shown_groups;
+  for (const auto& row : table.rows) {
+    if (other_species(table, row, species)) continue;
+    const std::string csv_trait = p.trait.empty() ? cell(table, row, "trait") : p.trait;
+    const std::string trait = our_trait(p.traits, csv_trait);
+    std::string id;
+    if (table.column("method") >= 0) {
+      id = p.method_prefix + cell(table, row, "method");
+    } else if (const auto method = method_of(p.methods, csv_trait, trait)) {
+      id = *method;
+    } else {
+      continue;  // a trait of the paper's that this experiment does not measure
+    }
+    const std::string group = p.group.empty() ? std::string() : expand(p.group, table, row, p.file);
+    const auto& rows = p.group.empty() ? main.summary : by_group;
+    const SummaryRow* s = nullptr;
+    for (const auto& x : rows)
+      if (x.method == id && trait_id(x.trait) == trait && x.group == group) s = &x;
+    const std::string gcol = p.group.empty() ? "" : fmt::format(" {} |", group);
+    const std::string published = cell(table, row, p.column);
+    if (!s) {
+      md += fmt::format("| `{}` | {} |{} {} | no rows (not run, or no leaf matched) | | | | | |\n", id, trait, gcol,
+                        published);
+      continue;
+    }
+    shown_groups.insert(group);
+    const auto u = display_unit(s->trait);
+    const auto& ours = s->agreement.at(p.metric);
+    // Dimensional metrics in the published column's unit.
+    double scale = 1.0;
+    std::string unit_note;
+    if (p.metric == "mae" || p.metric == "rmse" || p.metric == "bias" || p.metric == "loa_low" ||
+        p.metric == "loa_high") {
+      const std::string unit = p.unit_column.empty() ? p.unit : cell(table, row, p.unit_column);
+      scale = 1.0 / si_per_published_unit(unit, p.file);
+      unit_note = " " + unit;
+    }
+    md += fmt::format("| `{}` | {} |{} {}{} | {:.4g} [{:.4g}, {:.4g}]{} | {:.4f} | {} | {} {} | {} {} | {} |\n", id,
+                      trait, gcol, published, unit_note, ours.value * scale, ours.ci95.low * scale,
+                      ours.ci95.high * scale, unit_note, s->agreement.at("r2_identity").value,
+                      num(s->agreement.at("mape").value), num(s->agreement.at("rmse").value * u.per_si), u.name,
+                      num(s->agreement.at("bias").value * u.per_si), u.name, s->agreement.n);
+  }
+  if (p.per_item) {
+    // Each sample's own value, per group, a column per method (Table I's layout).
+    std::set<std::string> methods;
+    for (const auto& row : table.rows)
+      if (!other_species(table, row, species)) methods.insert(p.method_prefix + cell(table, row, "method"));
+    for (const auto& group : shown_groups) {
+      std::map<std::string, std::map<std::string, double>> values;  // sample -> method -> value
+      for (const auto& r : main.run.rows)
+        if (r.group == group && r.ok && r.truth && methods.count(r.method) &&
+            trait_id(r.trait) == (p.trait.empty() ? trait_id(r.trait) : p.trait))
+          values[r.sample_id][r.method] = row_value(r, p.metric);
+      md += fmt::format("\n### {}: {} per sample (%)\n\n| sample |", group, p.metric);
+      for (const auto& m : methods) md += fmt::format(" `{}` |", m);
+      md += "\n| --- |";
+      for (std::size_t i = 0; i < methods.size(); ++i) md += " ---: |";
+      md += "\n";
+      for (const auto& [sample, per] : values) {
+        md += fmt::format("| {} |", sample);
+        for (const auto& m : methods) md += " " + (per.count(m) ? num(per.at(m)) : std::string("failed")) + " |";
+        md += "\n";
+      }
+    }
+  }
+  return md;
+}
+
+std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Configured& main,
+                         const ExperimentContext& ctx) {
+  const CsvTable t = read_csv(ctx.paper_tables / f.file);
+  for (const char* c : {"relation", "x", "y", "model", "published_formula", "published_r2", "published_rmse", "rmse_unit", "n"})
+    if (t.column(c) < 0) fail_input(fmt::format("experiment {}: {} has no column {}", e.name, f.file, c));
+  std::string md = fmt::format(
+      "\n## Fitted models against the paper ({}, relation `{}`)\n\n"
+      "The reference (our truth) fitted as a function of the measurement, reference = f(measured), each model as "
+      "the paper fitted it, in the paper's units; R² = 1 - SS_res/SS_tot of the fit (not of estimate against truth). "
+      "Our RMSE is sqrt(SS_res/n).\n\n"
+      "| x (measured) | y (reference) | model | published formula | published R² | published RMSE | ours: method | "
+      "our formula | our R² | our RMSE | n (paper / ours) |\n"
+      "| --- | --- | --- | --- | ---: | ---: | --- | --- | ---: | ---: | ---: |\n",
+      f.file, f.relation);
+  for (const auto& row : t.rows) {
+    if (!f.relation.empty() && cell(t, row, "relation") != f.relation) continue;
+    const std::string x = cell(t, row, "x"), y = cell(t, row, "y"), model = cell(t, row, "model");
+    const std::string unit = cell(t, row, "rmse_unit");
+    const std::string head = fmt::format("| {} | {} | {} | {} | {} | {} {} |", x, y, model, cell(t, row, "published_formula"),
+                                         cell(t, row, "published_r2"), cell(t, row, "published_rmse"), unit);
+    const auto it = f.map.find(x);
+    if (it == f.map.end()) {
+      md += head + " not mapped | | | | " + cell(t, row, "n") + " / – |\n";
+      continue;
+    }
+    const auto slash = it->second.find('/');
+    const std::string method = it->second.substr(0, slash);
+    const Trait trait = parse_trait(it->second.substr(slash + 1));
+    const double k = per_si_of_fit_unit(unit);
+    std::vector<double> xs, ys;
+    for (const auto& r : main.run.rows)
+      if (r.method == method && r.trait == trait && r.ok && r.truth) xs.push_back(*r.estimate * k), ys.push_back(*r.truth * k);
+    if (xs.size() < 3 || !std::isfinite(k)) {
+      md += head + fmt::format(" `{}` | {} | | | {} / {} |\n", method, xs.empty() ? "not run" : "too few rows",
+                               cell(t, row, "n"), xs.size());
+      continue;
+    }
+    Fit fit;
+    try {
+      fit = model == "linear" ? fit_linear(xs, ys) : model == "power" ? fit_power(xs, ys) : fit_power_offset(xs, ys);
+    } catch (const Error& err) {
+      md += head + fmt::format(" `{}` | fit failed: {} | | | {} / {} |\n", method, err.what(), cell(t, row, "n"), xs.size());
+      continue;
+    }
+    md += head + fmt::format(" `{}` | {}{} | {:.4f} | {} {} | {} / {} |\n", method, fit.formula,
+                             fit.converged ? "" : " (not converged)", fit.r2, num(fit.rmse), unit, cell(t, row, "n"),
+                             fit.n);
+  }
+  return md;
+}
+
+std::string sweep_section(const ExperimentSpec& e, const SweepSpec& sw, const SweepCurves& measured,
+                          const fs::path& out) {
+  const Preset& preset = find_preset(e.preset);
+  const std::string xname = sw.parameter == "option" ? sw.option : sw.parameter;
+  std::string md;
+  if (sw.parameter == "option") {
+    md += fmt::format("\n## Sweep: {} against option `{}` of `{}`\n\n", sw.metric, sw.option, sw.method);
+    std::string with;
+    for (const auto& [id, kv] : sw.settings)
+      for (const auto& [k, v] : kv) with += fmt::format(", `{}` {} = {}", id, k, v);
+    md += fmt::format("The main data, the other options as in the main run{}; the data: "
+                      "[sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",
+                      with, sw.name, sw.name);
+    if (!measured.pipeline_rows.empty())
+      md += fmt::format("\nThe whole pipeline per value. Leaves found of leaves true (all plants), and the point RMS "
+                        "against the true poses after the last registration step (median over plants; – without "
+                        "one):\n\n| {} | leaves found / true | predicted | plants stopped | registration point RMS mm "
+                        "|\n| ---: | ---: | ---: | ---: | ---: |\n{}",
+                        sw.option, measured.pipeline_rows);
+  } else {
+    md += fmt::format("\n## Sweep: {} against {}\n\n", sw.metric, sw.parameter);
+    md += fmt::format("Sensor {}, {} samples per value; the data: [sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",
+                      sensor_name(sw.sensor.value_or(e.sensor.value_or(preset.sensor))),
+                      sw.count > 0 ? sw.count : (e.count > 0 ? e.count : preset.count), sw.name, sw.name);
+  }
+  std::set<Trait> traits;
+  for (const auto& [key, curve] : measured.curves) traits.insert(key.second);
+  for (Trait t : traits) {
+    std::vector<PlotSeries> series;
+    for (const auto& [key, curve] : measured.curves)
+      if (key.second == t) series.push_back(curve);
+    PlotSpec spec;
+    spec.title = fmt::format("{}: {} against {}", trait_id(t), sw.metric, xname);
+    spec.x_label = xname;
+    spec.y_label = find_metric(sw.metric)->unit_kind == "percent" ? sw.metric + " (%)" : sw.metric;
+    spec.identity_line = false;
+    spec.connect = true;
+    const std::string file = fmt::format("sweeps/{}/{}.png", sw.name, trait_id(t));
+    write_file_atomic(out / file, plot_png(spec, series));
+    md += fmt::format("\n### {} ({} against {})\n\n![{}]({})\n\n| method |", trait_id(t), sw.metric, xname, file, file);
+    for (double v : sw.values) md += fmt::format(" {} = {} |", xname, v);
+    md += "\n| --- |";
+    for (std::size_t i = 0; i < sw.values.size(); ++i) md += " ---: |";
+    md += "\n";
+    for (const auto& s : series) {
+      md += fmt::format("| `{}` |", s.name);
+      for (double y : s.y) md += " " + num(y) + " |";
+      md += "\n";
+    }
+  }
+  return md;
+}
+
+}  // namespace tb::internal
