@@ -1,7 +1,36 @@
 # The harness: plans, runs, scores and reports; the traitbench CLI.
 file(GLOB TB_HARNESS_SOURCES CONFIGURE_DEPENDS *.cpp)
 list(FILTER TB_HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
-tb_library(tb_harness ${TB_HARNESS_SOURCES})
+
+# Configuration built into the binary (harness/embedded_files.hpp): the
+# pipeline files, in the order `traitbench list pipelines` shows them. A new
+# pipeline file is one name here.
+set(TB_PIPELINE_FILES lettuce-kinect eggplant-lw mvs-ornamentals corn-tof corn-kinect mvs-ornamentals-segmentation)
+set(TB_EMBEDDED_FILES)
+foreach(name IN LISTS TB_PIPELINE_FILES)
+  list(APPEND TB_EMBEDDED_FILES harness/pipelines/${name}.yaml)
+endforeach()
+# A pipeline file left out of the list would be silently missing from the binary.
+file(GLOB TB_FOUND_PIPELINES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS pipelines/*.yaml)
+foreach(file IN LISTS TB_FOUND_PIPELINES)
+  if(NOT file IN_LIST TB_EMBEDDED_FILES)
+    message(FATAL_ERROR "${file}: add it to TB_PIPELINE_FILES in harness/CMakeLists.txt")
+  endif()
+endforeach()
+set(TB_EMBEDDED_PATHS)
+foreach(file IN LISTS TB_EMBEDDED_FILES)
+  list(APPEND TB_EMBEDDED_PATHS ${PROJECT_SOURCE_DIR}/${file})
+endforeach()
+string(REPLACE ";" "|" TB_EMBEDDED_ARG "${TB_EMBEDDED_FILES}")
+set(TB_EMBEDDED_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/embedded_files_data.cpp)
+add_custom_command(OUTPUT ${TB_EMBEDDED_SOURCE}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${TB_EMBEDDED_SOURCE} -DFILES=${TB_EMBEDDED_ARG}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake
+  DEPENDS ${TB_EMBEDDED_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake
+  COMMENT "Embedding the pipeline and audit files"
+  VERBATIM)
+
+tb_library(tb_harness ${TB_HARNESS_SOURCES} ${TB_EMBEDDED_SOURCE})
 target_link_libraries(tb_harness PUBLIC tb_core tb_methods tb_datasets tb_synthetic
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json TBB::tbb Boost::headers
           opencv_core opencv_imgproc PNG::PNG yaml-cpp)
