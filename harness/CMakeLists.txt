@@ -3,13 +3,14 @@ file(GLOB TB_HARNESS_SOURCES CONFIGURE_DEPENDS *.cpp)
 list(FILTER TB_HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 
 # Configuration built into the binary (harness/embedded_files.hpp): the
-# pipeline files, in the order `traitbench list pipelines` shows them. A new
-# pipeline file is one name here.
+# pipeline files, in the order `traitbench list pipelines` shows them (a new
+# pipeline file is one name here), and the audit's knowledge of the papers.
 set(TB_PIPELINE_FILES lettuce-kinect eggplant-lw mvs-ornamentals corn-tof corn-kinect mvs-ornamentals-segmentation)
 set(TB_EMBEDDED_FILES)
 foreach(name IN LISTS TB_PIPELINE_FILES)
   list(APPEND TB_EMBEDDED_FILES harness/pipelines/${name}.yaml)
 endforeach()
+list(APPEND TB_EMBEDDED_FILES harness/audit/papers.yaml)
 # A pipeline file left out of the list would be silently missing from the binary.
 file(GLOB TB_FOUND_PIPELINES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS pipelines/*.yaml)
 foreach(file IN LISTS TB_FOUND_PIPELINES)
@@ -27,7 +28,7 @@ add_custom_command(OUTPUT ${TB_EMBEDDED_SOURCE}
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${TB_EMBEDDED_SOURCE} -DFILES=${TB_EMBEDDED_ARG}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake
   DEPENDS ${TB_EMBEDDED_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake
-  COMMENT "Embedding the pipeline and audit files"
+  COMMENT "Embedding the pipeline files and the audit's paper knowledge"
   VERBATIM)
 
 tb_library(tb_harness ${TB_HARNESS_SOURCES} ${TB_EMBEDDED_SOURCE})

@@ -56,6 +56,14 @@
 // "<method> over both samples"): any other note makes that figure an
 // Unreadable row naming the file, line and note, never a silent default.
 //
+// The knowledge of which table holds which figure, which rows it is
+// recomputed from and which definitions to try is data, not code:
+// harness/audit/papers.yaml (format: harness/audit_papers.hpp), built in, or
+// an audit.yaml beside the paper tables, which replaces it. The layout: the
+// interval and definition engine (audit_engine.hpp), the table reading
+// (audit_tables.hpp), the builder and family resolution (audit.cpp), the
+// output (audit_report.cpp).
+//
 // Figures with no per-item rows (corn-tof leaf area and length, corn-kinect
 // plant height and leaf area, mvs-ornamentals segmentation counts) are
 // listed with status NoRows. A file that is missing or garbled makes the
@@ -67,14 +75,13 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <functional>
 #include <nlohmann/json.hpp>
-#include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "harness/audit_engine.hpp"
+#include "harness/audit_papers.hpp"
 #include "harness/metrics.hpp"
 
 namespace tb {
@@ -83,22 +90,6 @@ enum class AuditStatus { Match, Mismatch, NoRows, Unreadable };
 
 // "match", "mismatch", "no_rows", "unreadable".
 [[nodiscard]] std::string_view audit_status_name(AuditStatus status) noexcept;
-
-// One candidate definition recomputed for one figure.
-struct AuditCandidate {
-  std::string definition;
-  double recomputed = std::numeric_limits<double>::quiet_NaN();  // from the rows as printed
-  Interval range;            // values the rounded rows allow
-  double probability = 0.0;  // fraction of rounding draws that reproduce the printed figure
-  // probability / that of the value the draws round to most often, at the
-  // printed precision: near 1 when the rows favour the printed figure over
-  // its neighbours, however precisely it is printed. NaN for stated bounds.
-  double relative_probability = std::numeric_limits<double>::quiet_NaN();
-  bool consistent = false;   // range overlaps what the printed figure stands for
-  // Reuses the paper's own printed per-row errors where truth and estimate
-  // are printed too: explains the figure, never decides it (see above).
-  bool explanation_only = false;
-};
 
 struct AuditRow {
   std::string paper;           // key of ../shared/paper-tables/README.md, e.g. "corn-tof"
@@ -117,10 +108,14 @@ struct AuditRow {
   std::vector<AuditCandidate> candidates;  // every definition tried, in the order tried
 };
 
-// Audits the paper tables in `dir`. Throws tb::Error (Input) only when `dir`
-// is not a directory; problems with single files become Unreadable rows.
-// Same seed, same rows.
+// Audits the paper tables in `dir` with the knowledge in `dir`/audit.yaml
+// when there is one, else the built-in knowledge. Throws tb::Error (Input)
+// only when `dir` is not a directory or its audit.yaml cannot be read;
+// problems with single tables become Unreadable rows. Same seed, same rows.
 [[nodiscard]] std::vector<AuditRow> audit_paper_tables(const std::filesystem::path& dir,
+                                                      std::uint64_t seed = 20261213);
+// The same with the given knowledge.
+[[nodiscard]] std::vector<AuditRow> audit_paper_tables(const std::filesystem::path& dir, const AuditPlan& plan,
                                                       std::uint64_t seed = 20261213);
 
 // An aligned table for the terminal, grouped by paper and table, with notes
@@ -136,65 +131,5 @@ struct AuditRow {
 
 // Rows with status Mismatch or Unreadable.
 [[nodiscard]] std::size_t audit_failures(const std::vector<AuditRow>& rows) noexcept;
-
-// ---- The rounding machinery, public so that it can be tested and reused ----
-
-// A printed number and the half unit of its last decimal: "1.12" -> {1.12,
-// 0.005}, "6" -> {6, 0.5}, "2.5e-3" -> {0.0025, 0.00005}. nullopt when the
-// text (spaces trimmed) is not a number, or when its exponent or its last
-// decimal lies more than kMaxDecimalExponent places from the units (e.g.
-// "0e-2147483648": no paper prints such a cell, and its half unit would not
-// be a finite, nonzero double).
-inline constexpr int kMaxDecimalExponent = 300;
-struct RoundedCell {
-  double value = 0.0;
-  double half_unit = 0.0;
-};
-[[nodiscard]] std::optional<RoundedCell> parse_rounded(std::string_view text);
-
-// What a printed figure stands for.
-struct PrintedFigure {
-  enum class Kind {
-    Rounded,  // value +- half_unit
-    Below,    // a stated bound: every value < value
-    AtMost,   // a stated bound: every value <= value
-  };
-  std::string text;  // as printed
-  double value = 0.0;
-  double half_unit = 0.0;
-  Kind kind = Kind::Rounded;
-
-  // Whether a recomputed value reproduces the figure (rounds to it, or keeps
-  // the bound); ties at the edges count, within 1e-6 of a half unit, so that
-  // floating-point noise in the recomputation does not decide.
-  [[nodiscard]] bool admits(double v) const noexcept;
-  // Whether some value of `range` is admitted.
-  [[nodiscard]] bool overlaps(Interval range) const noexcept;
-  // Distance from `range` to the admitted values (0 when they overlap).
-  [[nodiscard]] double gap(Interval range) const noexcept;
-};
-
-// A candidate definition as a function of the figure's cells. `range`, when
-// set, gives the exact interval of the function over a box of cell intervals
-// (for monotone or separable figures); otherwise check_figure searches.
-// `reuses_printed`, when not empty, makes the candidate an explanation only
-// (AuditCandidate::explanation_only) and names, for the note, the printed
-// column it reuses, e.g. "the printed abs_error 3.86, which its own truth and
-// estimate contradict (3.93)".
-struct FigureCandidate {
-  std::string definition;
-  std::function<double(std::span<const double>)> value;
-  std::function<Interval(std::span<const Interval>)> range;
-  std::string reuses_printed = {};
-};
-
-// Recomputes a figure from its rounded cells under each candidate: the point
-// value, the range the rounding allows, whether it is consistent with
-// `printed`, and the probability of reproducing it over `draws` seeded
-// rounding draws (the same draws for every candidate).
-[[nodiscard]] std::vector<AuditCandidate> check_figure(const PrintedFigure& printed,
-                                                       std::span<const RoundedCell> cells,
-                                                       std::span<const FigureCandidate> candidates,
-                                                       std::uint64_t seed, int draws = 20000);
 
 }  // namespace tb
