@@ -18,6 +18,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 #include <yaml-cpp/yaml.h>
 
@@ -39,7 +40,21 @@ struct Document {
 
 // What a value's type is called in messages ("an integer", "a list of numbers").
 template <class T>
-struct TypeName;
+constexpr std::string_view type_name() {
+  using Texts = std::vector<std::string>;
+  if constexpr (std::is_same_v<T, std::string>) return "text";
+  else if constexpr (std::is_same_v<T, bool>) return "true or false";
+  else if constexpr (std::is_same_v<T, int>) return "an integer";
+  else if constexpr (std::is_same_v<T, std::uint64_t>) return "a non-negative integer";
+  else if constexpr (std::is_same_v<T, double>) return "a number";
+  else if constexpr (std::is_same_v<T, std::vector<double>>) return "a list of numbers";
+  else if constexpr (std::is_same_v<T, Texts>) return "a list of texts";
+  else if constexpr (std::is_same_v<T, std::map<std::string, std::string>>) return "a mapping of texts";
+  else if constexpr (std::is_same_v<T, std::map<std::string, Texts>>) return "a mapping of lists of texts";
+  else if constexpr (std::is_same_v<T, std::map<std::string, std::map<std::string, std::string>>>)
+    return "a mapping of mappings";
+  else static_assert(sizeof(T) == 0, "name the type for messages here");
+}
 
 // One node of a document while a reader walks it: the node, where it is,
 // and the dotted key that leads to it ("sweeps.noise.values").
@@ -106,7 +121,7 @@ class Value {
     try {
       return node_.as<T>();
     } catch (const YAML::Exception&) {
-      fail(cannot_read(TypeName<T>::text));
+      fail(cannot_read(type_name<T>()));
     }
   }
   // The value of `key` as T, `fallback` when absent.
@@ -129,47 +144,6 @@ class Value {
   std::shared_ptr<const Document> document_;
   YAML::Node node_;
   std::string key_;
-};
-
-template <>
-struct TypeName<std::string> {
-  static constexpr std::string_view text = "text";
-};
-template <>
-struct TypeName<bool> {
-  static constexpr std::string_view text = "true or false";
-};
-template <>
-struct TypeName<int> {
-  static constexpr std::string_view text = "an integer";
-};
-template <>
-struct TypeName<std::uint64_t> {
-  static constexpr std::string_view text = "a non-negative integer";
-};
-template <>
-struct TypeName<double> {
-  static constexpr std::string_view text = "a number";
-};
-template <>
-struct TypeName<std::vector<double>> {
-  static constexpr std::string_view text = "a list of numbers";
-};
-template <>
-struct TypeName<std::vector<std::string>> {
-  static constexpr std::string_view text = "a list of texts";
-};
-template <>
-struct TypeName<std::map<std::string, std::string>> {
-  static constexpr std::string_view text = "a mapping of texts";
-};
-template <>
-struct TypeName<std::map<std::string, std::vector<std::string>>> {
-  static constexpr std::string_view text = "a mapping of lists of texts";
-};
-template <>
-struct TypeName<std::map<std::string, std::map<std::string, std::string>>> {
-  static constexpr std::string_view text = "a mapping of mappings";
 };
 
 }  // namespace tb::yaml

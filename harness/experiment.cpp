@@ -32,6 +32,15 @@ std::map<std::string, Settings> settings_of(const ExperimentSpec& e, const Sweep
   return out;
 }
 
+// Options of a run or a pipeline run: the experiment's seed, the context's jobs.
+template <class Options>
+Options options_for(const ExperimentSpec& e, const ExperimentContext& ctx) {
+  Options o;
+  o.seed = e.seed;
+  o.jobs = ctx.jobs;
+  return o;
+}
+
 Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOptions so, const ExperimentContext& ctx,
                          const std::string& title) {
   so.out = dir / "data";
@@ -45,9 +54,7 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
   rc.bootstrap.resamples = e.bootstrap;
   rc.bootstrap.seed = e.seed;
   if (!e.pipeline.empty()) {
-    PipelineOptions po;
-    po.seed = e.seed;
-    po.jobs = ctx.jobs;
+    auto po = options_for<PipelineOptions>(e, ctx);
     po.settings = settings_of(e);
     const Pipeline& p = find_pipeline(e.pipeline);
     const PipelineResult pr = run_pipeline(p, ds, po);
@@ -59,9 +66,7 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
     c.segmentation_md = internal::segmentation_table(pr);
     c.registration_md = internal::registration_table(pr);
   } else {
-    RunOptions ro;
-    ro.seed = e.seed;
-    ro.jobs = ctx.jobs;
+    auto ro = options_for<RunOptions>(e, ctx);
     ro.settings = settings_of(e);
     c.run = run_methods(ds, builtin_methods().match(e.methods), ro);
   }
@@ -111,9 +116,7 @@ std::string median_point_rms(const PipelineResult& pr) {
 void sweep_pipeline_option(const ExperimentSpec& e, const SweepSpec& sw, double value, const fs::path& out,
                            const ExperimentContext& ctx, std::string& csv, SweepCurves& measured) {
   const Dataset ds = read_dataset(out / "data");
-  PipelineOptions po;
-  po.seed = e.seed;
-  po.jobs = ctx.jobs;
+  auto po = options_for<PipelineOptions>(e, ctx);
   po.settings = settings_of(e, &sw);
   po.settings[sw.method][sw.option] = fmt::format("{}", value);
   const PipelineResult pr = run_pipeline(find_pipeline(e.pipeline), ds, po);
@@ -135,9 +138,7 @@ void sweep_pipeline_option(const ExperimentSpec& e, const SweepSpec& sw, double 
 void sweep_method_option(const ExperimentSpec& e, const SweepSpec& sw, double value, const fs::path& out,
                          const ExperimentContext& ctx, std::string& csv, SweepCurves& measured) {
   const Dataset ds = read_dataset(out / "data");
-  RunOptions ro;
-  ro.seed = e.seed;
-  ro.jobs = ctx.jobs;
+  auto ro = options_for<RunOptions>(e, ctx);
   const auto methods = builtin_methods().match(sw.method);
   // The settings of the swept methods only (a run refuses settings for
   // methods it does not run).

@@ -20,6 +20,13 @@ using tb::test::message_of;
 
 namespace {
 fs::path write(const tb::test::TempDir& d, const std::string& name, const std::string& text) { return d.write(name, text); }
+
+// The context of an experiment whose paper tables are in `tables`.
+ExperimentContext with_tables(const fs::path& tables) {
+  ExperimentContext ctx;
+  ctx.paper_tables = tables;
+  return ctx;
+}
 }  // namespace
 
 TEST(Experiment, FilesAreReadStrictly) {
@@ -129,8 +136,7 @@ TEST(Experiment, SmallExperimentEndToEnd) {
                           "name: tiny\npreset: eggplant-kinect\ncount: 3\nseed: 2\nmethods: lw.pca_box\nbootstrap: 50\n"
                           "published: {file: paper.csv, metric: r2, method_prefix: 'lw.'}\n"
                           "sweeps:\n  - {name: noise, parameter: noise_mm, values: [0, 1], sensor: ideal, count: 2}\n");
-  ExperimentContext ctx;
-  ctx.paper_tables = tables;
+  const auto ctx = with_tables(tables);
   const auto out = d.path() / "out";
   const std::string md = run_experiment(read_experiment(file), out, ctx);
   EXPECT_NE(md.find("| `lw.pca_box` | leaf_length | 0.95 |"), std::string::npos) << md;
@@ -165,8 +171,7 @@ TEST(Experiment, RowTablesSetThePapersRowsBesideOurs) {
                           "     columns: {lw.pca_box: [a, a_err], lw.chord: [b]}}\n"
                           "  - {file: t3.csv, title: T3, item: [leaf], unit_column: unit, error: published_difference, trait: leaf_length,\n"
                           "     error_kind: absolute, methods: {leaf_length: lw.pca_box}}\n");
-  ExperimentContext ctx;
-  ctx.paper_tables = tables;
+  const auto ctx = with_tables(tables);
   const auto out = d.path() / "out";
   const std::string md = run_experiment(read_experiment(file), out, ctx);
   EXPECT_NE(md.find("## T1 (t1.csv): the paper's rows beside ours"), std::string::npos) << md;
@@ -233,8 +238,7 @@ TEST(Experiment, OptionSweepGroupsAndFits) {
                           "     values: [0.001, 0.02], metric: mape}\n"
                           "  - {name: strips_fine, parameter: option, method: lw.boundary_polygon, option: min_strip_spacings,\n"
                           "     values: [0, 2], settings: {lw.boundary_polygon: {strip_width: 0.001}}}\n");
-  ExperimentContext ctx;
-  ctx.paper_tables = tables;
+  const auto ctx = with_tables(tables);
   const auto out = d.path() / "out";
   const std::string md = run_experiment(read_experiment(file), out, ctx);
   EXPECT_NE(md.find("- setting: `lw.boundary_polygon` strip_width = 0.003"), std::string::npos) << md;
@@ -305,10 +309,8 @@ TEST(Experiment, PipelineExperimentWithStageSweep) {
                           "sweeps:\n  - {name: mls, parameter: option, method: smooth.mls, option: radius, values: [0.006, 0.012]}\n");
   const ExperimentSpec spec = read_experiment(file);
   EXPECT_EQ(spec.pipeline, "eggplant-lw");
-  ExperimentContext ctx;
-  ctx.paper_tables = tables;
   const auto out = d.path() / "out";
-  const std::string md = run_experiment(spec, out, ctx);
+  const std::string md = run_experiment(spec, out, with_tables(tables));
   EXPECT_NE(md.find("- pipeline: `eggplant-lw`"), std::string::npos) << md;
   EXPECT_NE(md.find("- setting: `filter.radius_outlier` radius = 0.012"), std::string::npos) << md;
   EXPECT_NE(md.find("| `lw.chord` | leaf_length | 5.0 |"), std::string::npos) << md;
