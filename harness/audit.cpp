@@ -326,8 +326,9 @@ void Builder::run(const std::string& paper, const AuditRowCheck& check) {
     // One pass over the rows per header column the check's pattern fits.
     std::vector<AuditBindings> passes;
     if (check.columns.empty()) passes.emplace_back();
-    for (const auto& column : check.columns.empty() ? std::vector<std::string>{} : s.header())
-      if (const auto m = match_pattern(check.columns, column)) passes.push_back(*m);
+    else
+      for (const auto& column : s.header())
+        if (const auto m = match_pattern(check.columns, column)) passes.push_back(*m);
     const AuditLayout one_row{1, check.cells.size(), {}};
     for (const auto& bound : passes)
       for (std::size_t i = 0; i < s.rows(); ++i) {

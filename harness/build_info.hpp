@@ -1,5 +1,5 @@
 // Facts fixed when the binary was built: the source folder it was built
-// from (reports name its commit). Kept in one source file, so that the
+// from (reports name its commit, harness/provenance.hpp). Kept in one source file, so that the
 // compile commands of every other file do not hold an absolute path (ccache
 // then shares their objects between checkouts).
 #pragma once

@@ -33,8 +33,8 @@ void check_trait(const Value& v) {
   if (!find_trait(v.as<std::string>())) v.fail(fmt::format("unknown trait '{}'", v.as<std::string>()));
 }
 
-void check_method(const Value& v, std::string_view what = "unknown method") {
-  if (!builtin_methods().find(v.as<std::string>())) v.fail(fmt::format("{} '{}'", what, v.as<std::string>()));
+void check_method(const Value& v) {
+  if (!builtin_methods().find(v.as<std::string>())) v.fail(fmt::format("unknown method '{}'", v.as<std::string>()));
 }
 
 // A mapping of texts whose values `check` accepts.
@@ -79,7 +79,7 @@ PublishedSpec read_published(const Value& p) {
   ps.group = p.get<std::string>("group", "");
   ps.per_item = p.get<bool>("per_item", false);
   ps.traits = checked_map(p, "traits", check_trait);
-  ps.methods = checked_map(p, "methods", [](const Value& v) { check_method(v); });
+  ps.methods = checked_map(p, "methods", check_method);
   ps.unit = p.get<std::string>("unit", "");
   ps.unit_column = p.get<std::string>("unit_column", "");
   if (const auto u = p.find("unit")) check_unit(*u);
@@ -103,7 +103,7 @@ RowsSpec read_rows(const Value& n) {
   r.item = n.get<std::vector<std::string>>("item", {});
   r.trait = n.get<std::string>("trait", "");
   r.traits = checked_map(n, "traits", check_trait);
-  r.methods = checked_map(n, "methods", [](const Value& v) { check_method(v); });
+  r.methods = checked_map(n, "methods", check_method);
   r.truth = n.get<std::string>("truth", "truth");
   r.estimate = n.get<std::string>("estimate", "estimate");
   r.error = n.get<std::string>("error", "");
@@ -159,7 +159,8 @@ void check_option_sweep(const ExperimentSpec& e, const SweepSpec& s, const Value
       try {
         validate_settings(owner, specs, one);
       } catch (const Error& err) {
-        // (a pipeline's stage values were always reported as input errors)
+        // The exit status as before: a value of a pipeline's stage or method
+        // is an input error (1), a method's own a usage error (2).
         if (!e.pipeline.empty()) n.at("values").fail(std::string_view(err.what()));
         n.at("values").fail(err);
       }
