@@ -20,6 +20,13 @@ using tb::test::message_of;
 
 namespace {
 fs::path write(const tb::test::TempDir& d, const std::string& name, const std::string& text) { return d.write(name, text); }
+
+// The context of an experiment whose paper tables are in `tables`.
+ExperimentContext with_tables(const fs::path& tables) {
+  ExperimentContext ctx;
+  ctx.paper_tables = tables;
+  return ctx;
+}
 }  // namespace
 
 TEST(Experiment, FilesAreReadStrictly) {
@@ -86,6 +93,41 @@ TEST(Experiment, FilesAreReadStrictly) {
   EXPECT_THROW((void)read_experiment(d.path() / "missing.yaml"), Error);
 }
 
+// Every reading error names the file, the line and the key (the line of the
+// value, or of the mapping that lacks a required key).
+TEST(Experiment, ErrorsNameFileLineAndKey) {
+  tb::test::TempDir d;
+  const auto at = [&](const std::string& name, const std::string& text) {
+    const auto file = write(d, name, text);
+    return std::make_pair(file.string(), message_of([&] { (void)read_experiment(file); }));
+  };
+  {
+    const auto [file, message] = at("a.yaml", "name: x\npreset: eggplant-kinect\ncount: many\n");
+    EXPECT_EQ(message, "experiment: " + file + ":3: count: cannot read 'many' as an integer");
+  }
+  {
+    const auto [file, message] = at("b.yaml", "name: x\npreset: eggplant-kinect\nsweeps:\n  - name: s\n"
+                                              "    parameter: noise_mm\n    values: [1]\n    colour: red\n");
+    EXPECT_EQ(message, "experiment: " + file + ":7: sweeps.colour: unknown key");
+  }
+  {
+    const auto [file, message] = at("c.yaml", "name: x\npreset: eggplant-kinect\nsweeps:\n  - name: s\n"
+                                              "    parameter: wind\n    values: [1]\n");
+    EXPECT_EQ(message, "experiment: " + file + ":5: sweeps.s.parameter: 'wind' (known: noise_mm, density_per_mm2, "
+                                               "keep_fraction, option)");
+  }
+  {
+    const auto [file, message] = at("d.yaml", "name: x\n\npreset: tomato\n");
+    EXPECT_EQ(message.rfind("experiment: " + file + ":3: preset: unknown preset 'tomato'", 0), 0u) << message;
+  }
+  {
+    const auto [file, message] = at("e.yaml", "name: x\npreset: eggplant-kinect\nrows:\n  - file: t.csv\n"
+                                              "    methods: {leaf_length: lw.pca_box}\n    unit: furlong\n");
+    EXPECT_EQ(message.rfind("experiment: " + file + ":6: rows.unit: unknown unit 'furlong' (known: m, cm, mm", 0), 0u)
+        << message;
+  }
+}
+
 TEST(Experiment, SmallExperimentEndToEnd) {
   tb::test::TempDir d;
   const auto tables = d.folder("tables");
@@ -94,8 +136,7 @@ TEST(Experiment, SmallExperimentEndToEnd) {
                           "name: tiny\npreset: eggplant-kinect\ncount: 3\nseed: 2\nmethods: lw.pca_box\nbootstrap: 50\n"
                           "published: {file: paper.csv, metric: r2, method_prefix: 'lw.'}\n"
                           "sweeps:\n  - {name: noise, parameter: noise_mm, values: [0, 1], sensor: ideal, count: 2}\n");
-  ExperimentContext ctx;
-  ctx.paper_tables = tables;
+  const auto ctx = with_tables(tables);
   const auto out = d.path() / "out";
   const std::string md = run_experiment(read_experiment(file), out, ctx);
   EXPECT_NE(md.find("| `lw.pca_box` | leaf_length | 0.95 |"), std::string::npos) << md;
@@ -130,8 +171,7 @@ TEST(Experiment, RowTablesSetThePapersRowsBesideOurs) {
                           "     columns: {lw.pca_box: [a, a_err], lw.chord: [b]}}\n"
                           "  - {file: t3.csv, title: T3, item: [leaf], unit_column: unit, error: published_difference, trait: leaf_length,\n"
                           "     error_kind: absolute, methods: {leaf_length: lw.pca_box}}\n");
-  ExperimentContext ctx;
-  ctx.paper_tables = tables;
+  const auto ctx = with_tables(tables);
   const auto out = d.path() / "out";
   const std::string md = run_experiment(read_experiment(file), out, ctx);
   EXPECT_NE(md.find("## T1 (t1.csv): the paper's rows beside ours"), std::string::npos) << md;
@@ -198,8 +238,7 @@ TEST(Experiment, OptionSweepGroupsAndFits) {
                           "     values: [0.001, 0.02], metric: mape}\n"
                           "  - {name: strips_fine, parameter: option, method: lw.boundary_polygon, option: min_strip_spacings,\n"
                           "     values: [0, 2], settings: {lw.boundary_polygon: {strip_width: 0.001}}}\n");
-  ExperimentContext ctx;
-  ctx.paper_tables = tables;
+  const auto ctx = with_tables(tables);
   const auto out = d.path() / "out";
   const std::string md = run_experiment(read_experiment(file), out, ctx);
   EXPECT_NE(md.find("- setting: `lw.boundary_polygon` strip_width = 0.003"), std::string::npos) << md;
@@ -270,10 +309,8 @@ TEST(Experiment, PipelineExperimentWithStageSweep) {
                           "sweeps:\n  - {name: mls, parameter: option, method: smooth.mls, option: radius, values: [0.006, 0.012]}\n");
   const ExperimentSpec spec = read_experiment(file);
   EXPECT_EQ(spec.pipeline, "eggplant-lw");
-  ExperimentContext ctx;
-  ctx.paper_tables = tables;
   const auto out = d.path() / "out";
-  const std::string md = run_experiment(spec, out, ctx);
+  const std::string md = run_experiment(spec, out, with_tables(tables));
   EXPECT_NE(md.find("- pipeline: `eggplant-lw`"), std::string::npos) << md;
   EXPECT_NE(md.find("- setting: `filter.radius_outlier` radius = 0.012"), std::string::npos) << md;
   EXPECT_NE(md.find("| `lw.chord` | leaf_length | 5.0 |"), std::string::npos) << md;
