@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/units.hpp"
 
 namespace tb {
 namespace {
@@ -100,6 +101,26 @@ int length_power(Quantity quantity) noexcept {
     case Q::Angle: return 0;
   }
   return 0;
+}
+
+DisplayUnit display_unit(Trait trait) {
+  const auto unit_word = [&]() -> std::string_view {
+    switch (trait_info(trait).quantity) {
+      case Q::Length:
+        // Plants are tens of centimetres tall; leaves are measured in mm.
+        if (trait == Trait::HeightRelative || trait == Trait::HeightAbsolute || trait == Trait::HeightExtent ||
+            trait == Trait::StemHeight)
+          return "cm";
+        return "mm";
+      case Q::Area: return "cm2";
+      case Q::Volume: return "cm3";
+      case Q::Angle: return "deg";
+    }
+    return "deg";
+  };
+  const UnitInfo* u = find_unit(unit_word());
+  // The table's SI factors are powers of ten whose reciprocals are exact.
+  return {std::string(u->display), std::string(u->name), 1.0 / u->si_per_unit};
 }
 
 }  // namespace tb

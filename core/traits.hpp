@@ -62,4 +62,14 @@ struct TraitInfo {
 // value from a length unit with metres_per = s multiplies it by s^power.
 [[nodiscard]] int length_power(Quantity quantity) noexcept;
 
+// The unit a person reads a trait in (report, terminal table, plots): mm for
+// lengths but cm for plant heights, cm² for areas, cm³ for volumes, degrees;
+// an entry of the one unit table (core/units.hpp).
+struct DisplayUnit {
+  std::string name;   // "cm²", as shown
+  std::string ascii;  // "cm2", where only ASCII can be drawn (plot fonts)
+  double per_si;      // display value = SI value * per_si
+};
+[[nodiscard]] DisplayUnit display_unit(Trait trait);
+
 }  // namespace tb

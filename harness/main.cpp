@@ -30,6 +30,7 @@
 #include "harness/catalogue_docs.hpp"
 #include "harness/compare.hpp"
 #include "harness/experiment.hpp"
+#include "harness/json_numbers.hpp"
 #include "harness/merge.hpp"
 #include "harness/register_cli.hpp"
 #include "harness/metrics.hpp"
@@ -133,6 +134,7 @@ int measure(const MeasureArgs& a) {
   j["points"] = sample.cloud.size();
   j["dropped_non_finite"] = report.dropped_non_finite;
   if (!outcome.measurement.notes.empty()) j["notes"] = outcome.measurement.notes;
+  if (!outcome.measurement.details.empty()) j["details"] = json_numbers(outcome.measurement.details);
   fmt::print("{}\n", j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   return 0;
 }

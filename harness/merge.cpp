@@ -1,65 +1,15 @@
 #include "harness/merge.hpp"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <fmt/format.h>
 #include <map>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "core/csv.hpp"
 #include "core/error.hpp"
-#include "core/parse.hpp"
 
 namespace tb {
-namespace {
-
-std::optional<double> parse_cell(const std::filesystem::path& path, std::size_t line, const std::string& col,
-                                 const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  double v = 0.0;
-  if (!parse_double(text, v))
-    fail_input(fmt::format("merge: {}: line {}: column {} = '{}': not a number", path.string(), line, col, text));
-  return v;
-}
-
-}  // namespace
-
-std::vector<ResultRow> read_results_csv(const std::filesystem::path& path) {
-  const CsvTable t = read_csv(path);
-  const std::vector<std::string> expected{"sample_id", "method", "trait", "truth", "estimate", "status", "error", "seconds"};
-  for (const auto& c : expected)
-    if (t.column(c) < 0) fail_input(fmt::format("merge: {}: not a results.csv: no column '{}'", path.string(), c));
-  std::vector<ResultRow> rows;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const auto& r = t.rows[i];
-    const auto line = t.line_numbers[i];
-    const auto get = [&](const char* c) { return r[static_cast<std::size_t>(t.column(c))]; };
-    ResultRow row;
-    row.sample_id = get("sample_id");
-    row.method = get("method");
-    const auto trait = find_trait(get("trait"));
-    if (!trait) fail_input(fmt::format("merge: {}: line {}: unknown trait '{}'", path.string(), line, get("trait")));
-    row.trait = *trait;
-    row.truth = parse_cell(path, line, "truth", get("truth"));
-    row.estimate = parse_cell(path, line, "estimate", get("estimate"));
-    const auto status = get("status");
-    if (status != "ok" && status != "error")
-      fail_input(fmt::format("merge: {}: line {}: status '{}' is neither ok nor error", path.string(), line, status));
-    row.ok = status == "ok";
-    if (row.ok && !row.estimate)
-      fail_input(fmt::format("merge: {}: line {}: status ok without an estimate", path.string(), line));
-    row.error = get("error");
-    // results.csv has no column for it: run_one's load failures say so first.
-    row.load_failed = !row.ok && row.error.rfind("load failed: ", 0) == 0;
-    row.seconds = parse_cell(path, line, "seconds", get("seconds")).value_or(0.0);
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
 namespace {
 
 // What a shard's summary.json says about the run it belongs to.

@@ -7,13 +7,11 @@
 #include <optional>
 #include <vector>
 
-#include "harness/run.hpp"
+#include "datasets/manifest.hpp"
+#include "harness/result_rows.hpp"
+#include "harness/results_file.hpp"
 
 namespace tb {
-
-// Rows of one run's results.csv. Throws tb::Error (Input) naming the file and
-// line on a malformed row (unknown trait, bad number, bad status).
-[[nodiscard]] std::vector<ResultRow> read_results_csv(const std::filesystem::path& path);
 
 // The run the shards make together: rows of every `shards[i]/results.csv` in
 // the order given; seed, dataset name and methods from their summary.json.

@@ -217,6 +217,13 @@ double ccc(std::span<const double> t, std::span<const double> e) { return point(
 double loa_low(std::span<const double> t, std::span<const double> e) { return point(LoaLow, t, e); }
 double loa_high(std::span<const double> t, std::span<const double> e) { return point(LoaHigh, t, e); }
 
+double median(std::vector<double> values) {
+  if (values.empty()) return kNan;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
 double pearson_p_value(double r, std::size_t n, bool one_sided) {
   if (!std::isfinite(r) || n < 3) return kNan;
   if (std::abs(r) >= 1.0) return one_sided && r < 0 ? 1.0 : 0.0;

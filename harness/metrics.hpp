@@ -25,6 +25,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace tb {
 
@@ -96,6 +97,10 @@ struct Agreement {
 [[nodiscard]] double ccc(std::span<const double> truth, std::span<const double> estimate);
 [[nodiscard]] double loa_low(std::span<const double> truth, std::span<const double> estimate);
 [[nodiscard]] double loa_high(std::span<const double> truth, std::span<const double> estimate);
+
+// The median of `values` (the mean of the middle two for an even count);
+// NaN when empty. Not a metric: for times and diagnostics in reports.
+[[nodiscard]] double median(std::vector<double> values);
 
 // Not a contract metric: the p-value of the t-test of Pearson's r against 0,
 // t = r*sqrt((n-2)/(1-r^2)) with n-2 degrees of freedom, two-sided unless

@@ -95,6 +95,7 @@ void add_rows(std::vector<ResultRow>& rows, const Sample& meta, const Method& m,
     row.group = meta.group;
     row.species = meta.species;
     for (const auto& n : outcome.measurement.notes) row.notes += (row.notes.empty() ? "" : "; ") + n;
+    row.details = outcome.measurement.details;
     if (outcome.ok) {
       if (auto v = outcome.measurement.values.find(t); v != outcome.measurement.values.end()) {
         row.estimate = v->second;

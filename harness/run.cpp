@@ -9,19 +9,9 @@
 #include <tbb/task_arena.h>
 
 #include "core/error.hpp"
-#include "core/parse.hpp"
 #include "core/random.hpp"
 
 namespace tb {
-
-Shard parse_shard(const std::string& text) {
-  const auto slash = text.find('/');
-  int i = -1, n = -1;
-  if (slash == std::string::npos || !parse_int(std::string_view(text).substr(0, slash), i) ||
-      !parse_int(std::string_view(text).substr(slash + 1), n) || n < 1 || i < 0 || i >= n)
-    fail_usage(fmt::format("--shard expects i/N with 0 <= i < N, got '{}'", text));
-  return {i, n};
-}
 
 MethodOutcome run_one(const Method& method, const Sample& sample, const MethodCall& call) {
   MethodOutcome out;
@@ -102,6 +92,7 @@ RunResult run_methods(const Dataset& dataset, const std::vector<const Method*>& 
         row.group = src.meta.group;
         row.species = src.meta.species;
         for (const auto& n : outcome.measurement.notes) row.notes += (row.notes.empty() ? "" : "; ") + n;
+        row.details = outcome.measurement.details;
         if (outcome.ok) {
           auto v = outcome.measurement.values.find(t);
           if (v == outcome.measurement.values.end()) {

@@ -51,11 +51,7 @@ std::vector<SummaryRow> summarize(const RunResult& run, const BootstrapOptions& 
       truth.push_back(*r->truth);
       estimate.push_back(*r->estimate);
     }
-    if (!seconds.empty()) {
-      std::sort(seconds.begin(), seconds.end());
-      const auto m = seconds.size() / 2;
-      s.median_seconds = seconds.size() % 2 ? seconds[m] : 0.5 * (seconds[m - 1] + seconds[m]);
-    }
+    if (!seconds.empty()) s.median_seconds = median(std::move(seconds));
     BootstrapOptions b = bootstrap;
     // Each summary row gets its own stream, stable under reordering.
     b.seed = derive_seed(bootstrap.seed, s.method, std::string(trait_id(s.trait)) + "/" + s.group);

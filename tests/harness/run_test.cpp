@@ -188,7 +188,7 @@ TEST(Run, OutputsFollowTheContractAndLeaveNoTemporaries) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
   const auto results = read_csv(out / "results.csv");
   EXPECT_EQ(results.header, (std::vector<std::string>{"sample_id", "method", "trait", "truth", "estimate", "status",
-                                                      "error", "seconds"}));
+                                                      "error", "seconds", "details"}));
   EXPECT_EQ(results.rows.size(), 21u);
   const auto summary = read_csv(out / "summary.csv");
   for (const char* col : {"method", "trait", "n", "n_failed", "bias", "mae", "rmse", "mape", "laa", "r2",

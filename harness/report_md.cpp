@@ -1,0 +1,173 @@
+#include "harness/report_md.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <map>
+#include <set>
+
+#include "core/format.hpp"
+#include "harness/metric_display.hpp"
+#include "harness/metrics.hpp"
+#include "harness/outputs.hpp"
+#include "harness/plots.hpp"
+
+namespace tb {
+namespace {
+
+// What the methods said about how they measured (key points used, ...),
+// once per method and distinct note, with the number of samples.
+std::string notes_section(const RunResult& run) {
+  std::map<std::pair<std::string, std::string>, std::set<std::string>> notes;
+  for (const auto& r : run.rows)
+    if (!r.notes.empty()) notes[{r.method, r.notes}].insert(r.sample_id);
+  if (notes.empty()) return {};
+  std::string md = "\n## Method notes\n\n| method | note | samples |\n| --- | --- | ---: |\n";
+  for (const auto& [key, samples] : notes) md += fmt::format("| `{}` | {} | {} |\n", key.first, key.second, samples.size());
+  return md;
+}
+
+// The methods' typed diagnostics, per method and key over the samples that
+// gave a finite value (a sample's rows of several traits carry the same
+// details: counted once).
+std::string details_section(const RunResult& run) {
+  std::map<std::pair<std::string, std::string>, std::map<std::string, double>> per_sample;
+  for (const auto& r : run.rows)
+    for (const auto& [key, v] : r.details)
+      if (std::isfinite(v)) per_sample[{r.method, key}].emplace(r.sample_id, v);
+  if (per_sample.empty()) return {};
+  std::string md = "\n## Method details\n\nPer method and detail (SI, or as the detail's name says), over the samples: "
+                   "median and range.\n\n| method | detail | samples | median | min | max |\n"
+                   "| --- | --- | ---: | ---: | ---: | ---: |\n";
+  for (const auto& [key, samples] : per_sample) {
+    std::vector<double> v;
+    for (const auto& [sample, x] : samples) v.push_back(x);
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    md += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", key.first, key.second, v.size(),
+                      format_significant(median(v), 4), format_significant(*lo, 4), format_significant(*hi, 4));
+  }
+  return md;
+}
+
+}  // namespace
+
+std::vector<ReportPlot> report_plots(const RunResult& run) {
+  std::vector<ReportPlot> plots;
+  std::set<Trait> traits;
+  for (const auto& r : run.rows) traits.insert(r.trait);
+  for (Trait t : traits) {
+    const auto u = display_unit(t);
+    std::vector<PlotSeries> series;
+    for (const auto& m : run.methods) {
+      PlotSeries s{m, {}, {}};
+      for (const auto& r : run.rows)
+        if (r.method == m && r.trait == t && r.ok && r.truth) {
+          s.x.push_back(*r.truth * u.per_si);
+          s.y.push_back(*r.estimate * u.per_si);
+        }
+      if (!s.x.empty()) series.push_back(std::move(s));
+    }
+    if (series.empty()) continue;
+    PlotSpec spec;
+    // Hershey fonts have no superscripts.
+    spec.title = fmt::format("{}: estimate against truth", trait_id(t));
+    spec.x_label = fmt::format("truth ({})", u.ascii);
+    spec.y_label = fmt::format("estimate ({})", u.ascii);
+    plots.push_back({t, fmt::format("plots/{}.png", trait_id(t)), plot_png(spec, series)});
+  }
+  return plots;
+}
+
+std::string report_md(const RunResult& run, const std::vector<SummaryRow>& summary,
+                      const std::vector<SummaryRow>& by_group, const std::vector<CalibrationRow>& fits,
+                      const ReportContext& ctx, const std::vector<ReportPlot>& plots) {
+  std::string md = fmt::format("# {}\n\n", ctx.title);
+  md += fmt::format("- dataset: `{}`, {} samples (shard {}/{})\n", run.dataset, run.samples, run.shard.index,
+                    run.shard.count);
+  md += fmt::format("- methods: {}\n", fmt::join(run.methods, ", "));
+  md += fmt::format("- seed: {}; bootstrap: {} resamples, 95 % percentile intervals\n", run.seed,
+                    ctx.bootstrap.resamples);
+  md += fmt::format("- wall time: {} s\n", format_fixed(run.wall_seconds, 2));
+  if (!ctx.command_line.empty()) md += fmt::format("- command: `{}`\n", ctx.command_line);
+  md += "\nMetrics: `bias` = mean(estimate − truth); `mape` = mean |e|/truth (%); `r2` = squared Pearson r "
+        "of estimate and truth (what the papers print as R²); `r2_identity` = 1 − SS_res/SS_tot about the "
+        "line estimate = truth (it drops below r2 when a method is biased); `ccc` = Lin's concordance; "
+        "`loa` = Bland–Altman 95 % limits. Brackets: 95 % bootstrap interval.\n";
+
+  std::set<Trait> traits;
+  for (const auto& s : summary) traits.insert(s.trait);
+  for (Trait t : traits) {
+    const auto u = display_unit(t);
+    md += fmt::format("\n## {} ({})\n\n*{}*\n\n", trait_id(t), u.name, trait_info(t).definition);
+    md += "| method | n | failed | bias | MAE | RMSE | MAPE % | R² | R² (y = x) | CCC | LoA | s / sample |\n";
+    md += "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: |\n";
+    const auto cell = [&](const SummaryRow& s, std::string_view name) {
+      const auto& v = s.agreement.at(name);
+      if (!std::isfinite(v.value)) return std::string("–");
+      std::string c = display_metric(name, v.value, u);
+      if (std::isfinite(v.ci95.low))
+        c += fmt::format(" [{}, {}]", display_metric(name, v.ci95.low, u, 3), display_metric(name, v.ci95.high, u, 3));
+      return c;
+    };
+    for (const auto& s : summary) {
+      if (s.trait != t) continue;
+      const auto lo = s.agreement.at("loa_low").value, hi = s.agreement.at("loa_high").value;
+      md += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", s.method, s.agreement.n,
+                        s.n_failed, cell(s, "bias"), cell(s, "mae"), cell(s, "rmse"), cell(s, "mape"),
+                        cell(s, "r2"), cell(s, "r2_identity"), cell(s, "ccc"),
+                        std::isfinite(lo) ? fmt::format("{} to {}", format_significant(lo * u.per_si, 3),
+                                                        format_significant(hi * u.per_si, 3))
+                                          : "–",
+                        format_significant(s.median_seconds, 3));
+    }
+    bool groups = false;
+    for (const auto& s : by_group) groups = groups || (s.trait == t && !s.group.empty());
+    if (groups) {
+      md += "\nBy group:\n\n| method | group | n | bias | MAE | MAPE % | R² |\n| --- | --- | ---: | ---: | ---: | ---: | ---: |\n";
+      for (const auto& s : by_group) {
+        if (s.trait != t) continue;
+        const auto metric = [&](std::string_view name) { return display_metric(name, s.agreement.at(name).value, u); };
+        md += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} |\n", s.method, s.group, s.agreement.n, metric("bias"),
+                          metric("mae"), metric("mape"), metric("r2"));
+      }
+    }
+    bool any_fit = false;
+    for (const auto& c : fits) any_fit = any_fit || c.trait == t;
+    if (any_fit) {
+      md += fmt::format("\nCalibration, truth = f(estimate) in {} (lettuce-kinect Table 3 style; R² of the fitted curve):\n\n"
+                        "| method | model | formula | R² | RMSE | converged |\n| --- | --- | --- | ---: | ---: | --- |\n",
+                        si_unit(trait_info(t).quantity));
+      for (const auto& c : fits)
+        if (c.trait == t)
+          md += fmt::format("| `{}` | {} | `{}` | {} | {} | {} |\n", c.method, c.fit.model, c.fit.formula,
+                            metric_text("r2", c.fit.r2), format_significant(c.fit.rmse, 4),
+                            c.fit.converged ? "yes" : "no");
+    }
+    for (const auto& p : plots)
+      if (p.trait == t) md += fmt::format("\n![{} estimate against truth]({})\n", trait_id(t), p.file);
+  }
+
+  md += notes_section(run);
+  md += details_section(run);
+
+  std::vector<const ResultRow*> failed;
+  for (const auto& r : run.rows)
+    if (!r.ok) failed.push_back(&r);
+  md += fmt::format("\n## Failures\n\n{} of {} result rows failed.\n", failed.size(), run.rows.size());
+  if (!failed.empty()) {
+    md += "\n| sample | method | trait | error |\n| --- | --- | --- | --- |\n";
+    const std::size_t shown = std::min<std::size_t>(failed.size(), 50);
+    for (std::size_t i = 0; i < shown; ++i) {
+      std::string e = failed[i]->error;
+      std::replace(e.begin(), e.end(), '|', '/');
+      std::replace(e.begin(), e.end(), '\n', ' ');
+      md += fmt::format("| {} | `{}` | {} | {} |\n", failed[i]->sample_id, failed[i]->method,
+                        trait_id(failed[i]->trait), e);
+    }
+    if (shown < failed.size()) md += fmt::format("\n… and {} more in results.csv.\n", failed.size() - shown);
+  }
+  md += ctx.extra_report;
+  return md;
+}
+
+}  // namespace tb
