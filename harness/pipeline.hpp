@@ -32,6 +32,7 @@
 //              plant x stage: seconds, points in and out, the stage's named
 //              values such as registration residuals), and a pipeline
 //              section in report.md.
+// Each plant is one work unit of the executor (harness/executor.hpp).
 // Seeds: every stage and method call gets derive_seed(run seed, plant id,
 // step), so results do not depend on --jobs.
 #pragma once
@@ -43,8 +44,9 @@
 #include <vector>
 
 #include "datasets/manifest.hpp"
+#include "harness/executor.hpp"
 #include "harness/organ_match.hpp"
-#include "harness/run.hpp"
+#include "harness/result_rows.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
 
@@ -121,10 +123,65 @@ struct PipelineResult {
   std::map<std::string, Settings> overrides;  // the run's settings over the pipeline's
 };
 
+// A step's or measure's settings in a run: the pipeline's, then the run's
+// overrides for that stage or method id.
+[[nodiscard]] Settings with_overrides(const Settings& base, const std::map<std::string, Settings>& overrides,
+                                      const std::string& id);
+
+// One plant of the dataset as a plant pipeline sees it (see above): its
+// source and the leaf rows of the same file. A leaf pipeline's plants are
+// the dataset's leaf rows.
+struct PlantSource {
+  SampleSource source;
+  std::vector<const SampleSource*> leaves;  // into the dataset
+};
+// In the dataset's order; throws tb::Error (Input) when two plant rows read
+// the same file.
+[[nodiscard]] std::vector<PlantSource> plants_of(const Dataset& dataset, Level level);
+
+// What plant units read: the pipeline, its stages and methods (in step and
+// measure order) and the dataset's plants.
+struct PipelineRunContext {
+  const Pipeline* pipeline = nullptr;
+  std::vector<const Stage*> stages;
+  std::vector<const Method*> methods;
+  std::vector<PlantSource> plants;
+};
+// Validates the pipeline and the options' overrides (tb::Error (Usage)
+// naming what is wrong) and finds the plants. `dataset` must outlive it.
+[[nodiscard]] PipelineRunContext pipeline_context(const Pipeline& pipeline, const Dataset& dataset,
+                                                  const PipelineOptions& options);
+
+// A pipeline's unit: every stage and measurement of the pipeline on one plant.
+struct PlantUnit {
+  std::size_t plant = 0;      // position in the context's plants
+  std::string plant_id;       // that plant's id (checked)
+  std::string pipeline;       // pipeline name (checked)
+  std::uint64_t seed = 0;     // the run seed: each call's seed derives from it, the plant (or leaf) and the step
+  std::vector<Settings> step_settings;     // per step: the pipeline's settings with the run's overrides
+  std::vector<Settings> measure_settings;  // per measure, likewise
+  [[nodiscard]] std::size_t batch() const { return plant; }
+};
+
+struct PlantUnitOutput {
+  PlantRecord plant;
+  std::vector<StageRecord> stages;  // step order; up to the step that failed
+  std::vector<ResultRow> rows;      // plant methods, then matched leaves x leaf methods
+};
+
+// The shard's plants in order.
+[[nodiscard]] std::vector<PlantUnit> plan_plant_units(const PipelineRunContext& context, const PipelineOptions& options);
+[[nodiscard]] PlantUnitOutput run_plant_unit(const PlantUnit& unit, const PipelineRunContext& context);
+// The output of a unit whose run threw: the plant failed with `message`,
+// its methods' rows failed as after a failed stage.
+[[nodiscard]] PlantUnitOutput failed_plant_unit(const PlantUnit& unit, const PipelineRunContext& context,
+                                                const std::string& message);
+
 [[nodiscard]] PipelineResult run_pipeline(const Pipeline& pipeline, const Dataset& dataset,
                                           const PipelineOptions& options);
 
-// The extra files and report section of a pipeline run (see above).
+// The extra files and report section of a pipeline run (see above;
+// harness/pipeline_outputs.cpp).
 [[nodiscard]] std::string segmentation_csv(const PipelineResult& result);
 [[nodiscard]] std::string matches_csv(const PipelineResult& result);
 [[nodiscard]] std::string stages_csv(const PipelineResult& result);

@@ -4,13 +4,12 @@
 #include <fmt/format.h>
 #include <limits>
 #include <map>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "datasets/manifest.hpp"
 #include "datasets/write.hpp"
+#include "harness/executor.hpp"
 
 namespace tb {
 namespace {
@@ -174,11 +173,8 @@ SynthSummary synthesize(const SynthOptions& o) {
   if (o.write_meshes) make_dirs(o.out / "meshes");
 
   std::vector<Written> written(static_cast<std::size_t>(count));
-  const int cores = tbb::this_task_arena::max_concurrency();
-  tbb::task_arena arena(std::clamp(o.jobs > 0 ? o.jobs : cores, 1, std::max(1, std::min(4 * cores, count))));
-  arena.execute([&] {
-    tbb::parallel_for(0, count, [&](int i) { written[static_cast<std::size_t>(i)] = write_sample(preset, i, o); });
-  });
+  run_batches(written.size(), o.jobs,
+              [&](std::size_t i) { written[i] = write_sample(preset, static_cast<int>(i), o); });
 
   SynthSummary summary;
   summary.samples = count;
