@@ -1,5 +1,6 @@
 # The harness: plans, runs, scores and reports; the traitbench CLI.
-file(GLOB TB_HARNESS_SOURCES CONFIGURE_DEPENDS *.cpp)
+# Each command's orchestration is in commands/; main.cpp only declares the command line.
+file(GLOB TB_HARNESS_SOURCES CONFIGURE_DEPENDS *.cpp commands/*.cpp)
 list(FILTER TB_HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 tb_library(tb_harness ${TB_HARNESS_SOURCES})
 target_link_libraries(tb_harness PUBLIC tb_core tb_methods tb_datasets tb_synthetic

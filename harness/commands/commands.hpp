@@ -1,0 +1,112 @@
+// What each traitbench command does, apart from its command line:
+// harness/main.cpp declares the commands and their options (CLI11) into
+// these plain structs and calls the command's function, which lives in
+// harness/commands/<command>.cpp, prints what the command prints and returns
+// its exit status. Errors are thrown as tb::Error; main prints them and
+// exits 1 (input) or 2 (usage). The contracts are design.md's.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/compare.hpp"
+#include "harness/register_cli.hpp"
+#include "harness/synth.hpp"
+
+namespace tb {
+
+// `list methods|traits|metrics|presets|stages|pipelines|docs [--options]`.
+struct ListArgs {
+  std::string topic;
+  bool with_options = false;
+};
+int list_command(const ListArgs& args);
+
+// `measure --method ID [--set key=value ...] [--unit U] [--label N] FILE`:
+// one JSON object on stdout.
+struct MeasureArgs {
+  std::string method, unit = "m", file, up, seed = "1";
+  std::vector<std::string> sets;  // key=value
+  std::optional<int> label, label_column;
+};
+int measure_command(const MeasureArgs& args);
+
+// `run` (methods over a dataset) and `run --pipeline NAME`.
+struct RunArgs {
+  std::string dataset;  // empty: the built-in analytic leaves (not for pipelines)
+  std::string methods = "*", out = "traitbench-out", pipeline;
+  std::vector<std::string> sets;  // [ID:]key=value
+  int jobs = 0;
+  std::string seed = "1";
+  std::string shard = "0/1";
+  int bootstrap = 2000;
+  std::string command_line;  // as typed, for the report
+};
+int run_command(const RunArgs& args);
+
+// `merge --out OUT [--dataset DIR] SHARD_OUT...`.
+struct MergeArgs {
+  std::vector<std::string> shards;
+  std::string dataset, out = "traitbench-out";
+  int bootstrap = 2000;
+  std::string command_line;
+};
+int merge_command(const MergeArgs& args);
+
+// `synth --preset NAME ... --out DIR`: the options as typed, turned into
+// SynthOptions by the command.
+struct SynthArgs {
+  SynthOptions options;  // all but seed, out, sensor, plant_cloud, noise and density
+  std::string seed = "1", sensor, out, plant_cloud = "scene";
+  double noise_mm = 0.0, density_per_mm2 = 1.0;
+};
+int synth_command(const SynthArgs& args);
+
+// `render --preset NAME [--sample K] ... --out FILE.png`.
+struct RenderArgs {
+  std::string preset, out, seed = "1", sensor;
+  int sample = 1;  // from 1
+};
+int render_command(const RenderArgs& args);
+
+// `register --views DIR --out CLOUD.ply ...`.
+struct RegisterArgs {
+  RegisterOptions options;
+  std::vector<std::string> sets;  // STAGE.KEY=VALUE
+};
+int register_command(const RegisterArgs& args);
+
+// `experiment FILE.yaml --out DIR [--jobs N]`.
+struct ExperimentArgs {
+  std::string file, out;
+  int jobs = 0;
+  std::string command_line;
+};
+int experiment_command(const ExperimentArgs& args);
+
+// `compare BASELINE CURRENT`: exit 1 on a regression.
+struct CompareArgs {
+  std::string baseline, current;
+  CompareOptions options;
+};
+int compare_command(const CompareArgs& args);
+
+// `audit [DIR] [--json] [--strict]`.
+struct AuditArgs {
+  std::string dir;  // empty: default_paper_tables()
+  bool json = false, strict = false;
+  std::string seed = "20261213";
+};
+int audit_command(const AuditArgs& args);
+
+// Seeds are unsigned 64-bit, taken as text: CLI11 would wrap "-1" to
+// 2^64 - 1 silently. Throws tb::Error (Usage) naming the option.
+[[nodiscard]] std::uint64_t parse_seed(const std::string& text, const char* option);
+// $TRAITBENCH_PAPER_TABLES, else $TRAITBENCH_SHARED/paper-tables, else
+// ../shared/paper-tables.
+[[nodiscard]] std::filesystem::path default_paper_tables();
+
+}  // namespace tb

@@ -1,0 +1,144 @@
+// `traitbench run`: methods over a dataset (design.md, contract), or with
+// --pipeline NAME a paper's stages and methods on raw scans
+// (harness/pipeline.hpp); writes the run folder (harness/outputs.hpp) and
+// prints the summary table.
+#include <fmt/format.h>
+#include <functional>
+
+#include "core/error.hpp"
+#include "datasets/manifest.hpp"
+#include "harness/commands/commands.hpp"
+#include "harness/outputs.hpp"
+#include "harness/pipeline.hpp"
+#include "harness/run.hpp"
+#include "synthetic/analytic_leaf.hpp"
+
+namespace tb {
+namespace {
+
+// An id whose options --set may reach.
+struct SetTarget {
+  std::string id;
+  const std::vector<OptionSpec>* options;
+};
+
+// --set ID:key=value targets one id (check_id vets it); --set key=value
+// every target that has the key, and must reach at least one (`none_has`
+// says what was searched in the message).
+std::map<std::string, Settings> parse_sets(const std::vector<std::string>& sets,
+                                           const std::vector<SetTarget>& targets,
+                                           const std::function<void(const std::string&)>& check_id,
+                                           const std::string& none_has) {
+  std::map<std::string, Settings> out;
+  for (const auto& s : sets) {
+    const auto colon = s.find(':');
+    const auto eq = s.find('=');
+    if (colon != std::string::npos && (eq == std::string::npos || colon < eq)) {
+      const std::string id = s.substr(0, colon);
+      check_id(id);
+      add_setting(out[id], s.substr(colon + 1));
+      continue;
+    }
+    Settings one;
+    add_setting(one, s);
+    const auto& [key, value] = *one.begin();
+    bool used = false;
+    for (const auto& target : targets)
+      for (const auto& spec : *target.options)
+        if (spec.key == key) {
+          out[target.id][key] = value;
+          used = true;
+        }
+    if (!used) fail_usage(fmt::format("--set {}: {} has an option '{}'", s, none_has, key));
+  }
+  return out;
+}
+
+Dataset read_announced(const std::string& dir) {
+  Dataset ds = read_dataset(dir);
+  for (const auto& c : ds.ignored_columns) fmt::print(stderr, "note: manifest column '{}' is not used\n", c);
+  return ds;
+}
+
+ReportContext report_context(std::string title, const RunArgs& a, std::uint64_t seed) {
+  ReportContext ctx;
+  ctx.title = std::move(title);
+  ctx.command_line = a.command_line;
+  ctx.bootstrap.resamples = a.bootstrap;
+  ctx.bootstrap.seed = seed;
+  return ctx;
+}
+
+std::size_t failed_rows(const RunResult& run) {
+  std::size_t failed = 0;
+  for (const auto& r : run.rows) failed += !r.ok;
+  return failed;
+}
+
+// --set ID:key=value targets a stage or a method of the pipeline (the run
+// refuses ids that are neither); --set key=value every stage and method
+// that has the key.
+int run_pipeline_command(const RunArgs& a) {
+  const Pipeline& p = find_pipeline(a.pipeline);
+  if (a.dataset.empty()) fail_usage(fmt::format("run --pipeline {}: --dataset is required", p.name));
+  PipelineOptions opts;
+  opts.seed = parse_seed(a.seed, "--seed");
+  opts.jobs = a.jobs;
+  opts.shard = parse_shard(a.shard);
+  std::vector<SetTarget> targets;
+  // Unknown ids are left to run_pipeline's check of the pipeline.
+  for (const auto& st : p.steps)
+    if (const Stage* stage = builtin_stages().find(st.stage)) targets.push_back({st.stage, &stage->options});
+  for (const auto& m : p.measures)
+    if (const Method* method = builtin_methods().find(m.method)) targets.push_back({m.method, &method->options});
+  opts.settings = parse_sets(a.sets, targets, [](const std::string&) {},
+                             fmt::format("no stage or method of pipeline {}", p.name));
+  const Dataset ds = read_announced(a.dataset);
+  const auto result = run_pipeline(p, ds, opts);
+  ReportContext ctx = report_context(fmt::format("traitbench pipeline {}: {}", p.name, ds.name), a, opts.seed);
+  ctx.extra_report = pipeline_report_md(p, result);
+  ctx.extra_files = {{"segmentation.csv", segmentation_csv(result)},
+                     {"matches.csv", matches_csv(result)},
+                     {"stages.csv", stages_csv(result)}};
+  const auto summary = write_run_outputs(a.out, result.run, ctx);
+  std::size_t stopped = 0;
+  for (const auto& pl : result.plants) stopped += !pl.ok;
+  fmt::print("pipeline {} on {}: {} {}s ({} stopped by a stage), {} result rows ({} failed), {:.2f} s\n\n", p.name,
+             ds.name, result.plants.size(), level_name(p.level), stopped, result.run.rows.size(),
+             failed_rows(result.run), result.run.wall_seconds);
+  fmt::print("{}", summary_table(summary));
+  fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md, {0}/segmentation.csv, "
+             "{0}/matches.csv, {0}/stages.csv\n",
+             a.out);
+  return 0;
+}
+
+}  // namespace
+
+// --set ID:key=value targets one method (which must exist); --set key=value
+// every selected method that has the key.
+int run_command(const RunArgs& a) {
+  if (!a.pipeline.empty()) return run_pipeline_command(a);
+  const MethodCatalogue& reg = builtin_methods();
+  const auto methods = reg.match(a.methods);
+  RunOptions opts;
+  opts.seed = parse_seed(a.seed, "--seed");
+  opts.jobs = a.jobs;
+  opts.shard = parse_shard(a.shard);
+  std::vector<SetTarget> targets;
+  for (const auto* m : methods) targets.push_back({m->id, &m->options});
+  opts.settings = parse_sets(a.sets, targets, [&](const std::string& id) { (void)reg.get(id); }, "no selected method");
+  const Dataset ds = a.dataset.empty()
+                         ? dataset_from_samples("builtin-analytic-leaves", builtin_leaf_set(opts.seed))
+                         : read_announced(a.dataset);
+  const auto result = run_methods(ds, methods, opts);
+  const auto summary =
+      write_run_outputs(a.out, result, report_context(fmt::format("traitbench run: {}", ds.name), a, opts.seed));
+  fmt::print("{}: {} samples x {} methods, {} result rows ({} failed), {:.2f} s\n\n", ds.name, result.samples,
+             result.methods.size(), result.rows.size(), failed_rows(result), result.wall_seconds);
+  fmt::print("{}", summary_table(summary));
+  fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md\n", a.out);
+  return 0;
+}
+
+}  // namespace tb

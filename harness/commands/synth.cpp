@@ -1,0 +1,25 @@
+// `traitbench synth`: a preset's synthetic dataset with exact truth
+// (harness/synth.hpp).
+#include <fmt/format.h>
+
+#include "harness/commands/commands.hpp"
+
+namespace tb {
+
+int synth_command(const SynthArgs& a) {
+  SynthOptions so = a.options;
+  so.seed = parse_seed(a.seed, "--seed");
+  so.out = a.out;
+  so.extra_noise_sd = a.noise_mm * 1e-3;
+  so.ideal_density = a.density_per_mm2 * 1e6;
+  if (!a.sensor.empty()) so.sensor = parse_sensor(a.sensor);
+  so.plant_cloud = parse_plant_cloud(a.plant_cloud);
+  const auto r = synthesize(so);
+  fmt::print("{}: {} samples, {} plant rows, {} leaf rows ({} leaves seen by fewer than {} points left out), "
+             "{} points, {:.1f} s\nwrote {}/manifest.csv\n",
+             so.preset, r.samples, r.plant_rows, r.leaf_rows, r.leaves_unseen, so.min_leaf_points, r.points,
+             r.seconds, a.out);
+  return 0;
+}
+
+}  // namespace tb
