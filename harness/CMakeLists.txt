@@ -1,5 +1,6 @@
 # The harness: plans, runs, scores and reports; the traitbench CLI.
-file(GLOB TB_HARNESS_SOURCES CONFIGURE_DEPENDS *.cpp)
+# Each command's orchestration is in commands/; main.cpp only declares the command line.
+file(GLOB TB_HARNESS_SOURCES CONFIGURE_DEPENDS *.cpp commands/*.cpp)
 list(FILTER TB_HARNESS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 
 # Configuration built into the binary (harness/embedded_files.hpp): the
