@@ -10,7 +10,7 @@
 //   traitbench render --preset NAME [--sample K] [--seed S] [--sensor ...] --out FILE.png
 //   traitbench register --views DIR --out CLOUD.ply [--axis] [--icp] [--picture FILE.png] [--set STAGE.KEY=VALUE ...]
 //   traitbench experiment FILE.yaml --out DIR [--jobs N]
-//   traitbench compare BASELINE CURRENT [--relative R] [--absolute A]   (exit 1 on a regression)
+//   traitbench compare BASELINE CURRENT [--json] [--rope-file FILE] [--runtime] [--runtime-gate R]   (exit 1 when worse)
 //   traitbench audit [DIR] [--json] [--strict]
 // Exit status: 0 done (a method that declined its data is a result, not a
 // failure of the command); 1 unreadable input or a failed write; 2 usage.
@@ -128,14 +128,22 @@ int main(int argc, char** argv) {
   experiment_cmd->add_option("--out", ea.out, "output folder")->required();
   experiment_cmd->add_option("--jobs", ea.jobs, "parallel samples (0: all cores)")->default_val(0)->check(CLI::Range(0, 1024));
 
-  auto* compare_cmd = app.add_subcommand("compare", "exit 1 when a metric got worse than the baseline beyond its tolerance");
+  auto* compare_cmd = app.add_subcommand(
+      "compare", "judge a run against a baseline run per sample: exit 1 when a method got worse beyond noise");
   CompareArgs ca;
-  compare_cmd->add_option("baseline", ca.baseline, "baseline run folder or summary.csv")->required();
-  compare_cmd->add_option("current", ca.current, "current run folder or summary.csv")->required();
-  compare_cmd->add_option("--relative", ca.options.relative, "tolerance relative to the baseline value")
-      ->default_val(0.05)->check(CLI::Range(0.0, 10.0));
-  compare_cmd->add_option("--absolute", ca.options.absolute, "tolerance floor, in the metric's unit")
-      ->default_val(1e-9)->check(CLI::Range(0.0, 1e9));
+  compare_cmd->add_option("baseline", ca.baseline, "baseline run folder (results.csv, run.json)")->required();
+  compare_cmd->add_option("current", ca.current, "current run folder")->required();
+  compare_cmd->add_flag("--json", ca.json, "print one JSON array, one object per method x trait x metric");
+  compare_cmd->add_option("--rope-file", ca.rope_file,
+                          "YAML {trait_id: tolerance in SI} overriding the per-trait defaults (traitbench list traits)");
+  compare_cmd->add_flag("--runtime", ca.options.runtime, "also compare seconds per sample (reported, not gating)");
+  compare_cmd->add_option("--runtime-gate", ca.runtime_gate, "with --runtime: worse when current/baseline median seconds exceed this ratio")
+      ->check(CLI::Range(1.0, 1e6));
+  compare_cmd->add_option("--bootstrap", ca.options.resamples, "bootstrap resamples of the paired intervals")
+      ->default_val(2000)->check(CLI::Range(0, 1000000));
+  compare_cmd->add_option("--seed", ca.seed, "seed of the bootstrap")->default_val("1");
+  compare_cmd->add_flag("--fail-on-truth-change", ca.fail_on_truth_change,
+                        "exit 1 when the runs scored different truth (a gate that must not pass silently)");
 
   auto* audit_cmd = app.add_subcommand("audit", "recompute the papers' printed figures from their rows");
   AuditArgs aa;

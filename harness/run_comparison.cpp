@@ -15,7 +15,7 @@
 #include "core/error.hpp"
 #include "core/format.hpp"
 #include "core/random.hpp"
-#include "harness/merge.hpp"
+#include "harness/results_file.hpp"
 #include "harness/paired_stats.hpp"
 
 namespace tb {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/compare.hpp"
+#include "harness/run_comparison.hpp"
 #include "harness/register_cli.hpp"
 #include "harness/synth.hpp"
 
@@ -87,10 +87,17 @@ struct ExperimentArgs {
 };
 int experiment_command(const ExperimentArgs& args);
 
-// `compare BASELINE CURRENT`: exit 1 on a regression.
+// `compare BASELINE CURRENT [--json] [--rope-file FILE] [--runtime]
+// [--runtime-gate RATIO]`: exit 1 when anything is worse, 2 for usage errors
+// and unreadable runs (harness/run_comparison.hpp).
 struct CompareArgs {
   std::string baseline, current;
-  CompareOptions options;
+  bool json = false;
+  std::string rope_file;  // per-trait tolerances, SI
+  RunComparisonOptions options;
+  std::string seed = "1";
+  double runtime_gate = 0.0;  // 0: none
+  bool fail_on_truth_change = false;
 };
 int compare_command(const CompareArgs& args);
 

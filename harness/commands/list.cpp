@@ -20,7 +20,8 @@ int list_command(const ListArgs& a) {
     fmt::print("{}", catalogue_markdown());
   } else if (what == "traits") {
     for (const auto& t : all_traits())
-      fmt::print("{}\t{}\t{}\t{}\n", t.id, si_unit(t.quantity), level_name(t.level), t.definition);
+      fmt::print("{}\t{}\t{}\t{}\t{}\t{}\n", t.id, si_unit(t.quantity), level_name(t.level), t.definition,
+                 t.negligible, t.negligible_basis);
   } else if (what == "metrics") {
     for (const auto& m : metric_infos())
       fmt::print("{}\t{}\t{}\n", m.name, m.higher_is_better ? "higher is better" : "lower is better", m.definition);
