@@ -43,3 +43,8 @@ target_link_libraries(traitbench PRIVATE tb_harness tb_warnings CLI11::CLI11 fmt
 # file only (an absolute path in every compile command defeats ccache
 # between checkouts).
 set_source_files_properties(build_info.cpp PROPERTIES COMPILE_DEFINITIONS TRAITBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# run.json names the library versions the binary was built with (this file
+# only, for the same reason).
+set(TB_LIBRARY_VERSIONS "eigen=${Eigen3_VERSION};pcl=${PCL_VERSION};cgal=${CGAL_VERSION};opencv=${OpenCV_VERSION};tbb=${TBB_VERSION};embree=${embree_VERSION};nanoflann=${nanoflann_VERSION};fmt=${fmt_VERSION};yaml-cpp=${yaml-cpp_VERSION};nlohmann-json=${nlohmann_json_VERSION};boost=${Boost_VERSION};openmesh=${OpenMesh_VERSION}")
+string(REPLACE ";" "\\;" TB_LIBRARY_VERSIONS_ESCAPED "${TB_LIBRARY_VERSIONS}")
+set_source_files_properties(run_provenance.cpp PROPERTIES COMPILE_DEFINITIONS "TB_LIBRARY_VERSIONS=\"${TB_LIBRARY_VERSIONS_ESCAPED}\"")

@@ -63,12 +63,14 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
                       {"matches.csv", matches_csv(pr)},
                       {"stages.csv", stages_csv(pr)}};
     c.run = pr.run;
+    rc.provenance = {.dataset_root = so.out, .pipeline = p.name, .settings = po.settings, .jobs = ctx.jobs};
     c.segmentation_md = internal::segmentation_table(pr);
     c.registration_md = internal::registration_table(pr);
   } else {
     auto ro = options_for<RunOptions>(e, ctx);
     ro.settings = settings_of(e);
     c.run = run_methods(ds, builtin_methods().match(e.methods), ro);
+    rc.provenance = {.dataset_root = so.out, .pipeline = "", .settings = ro.settings, .jobs = ctx.jobs};
   }
   c.summary = write_run_outputs(dir / "run", c.run, rc);
   return c;

@@ -12,6 +12,7 @@
 //   traitbench experiment FILE.yaml --out DIR [--jobs N]
 //   traitbench compare BASELINE CURRENT [--json] [--rope-file FILE] [--runtime] [--runtime-gate R]   (exit 1 when worse)
 //   traitbench audit [DIR] [--json] [--strict]
+//   traitbench history [--trait T] [--out DIR] [--repository DIR]
 // Exit status: 0 done (a method that declined its data is a result, not a
 // failure of the command); 1 unreadable input or a failed write; 2 usage.
 // This file only declares the commands and their options and dispatches;
@@ -145,6 +146,13 @@ int main(int argc, char** argv) {
   compare_cmd->add_flag("--fail-on-truth-change", ca.fail_on_truth_change,
                         "exit 1 when the runs scored different truth (a gate that must not pass silently)");
 
+  auto* history_cmd = app.add_subcommand(
+      "history", "the standard suite's baselines over the commits that changed them: table and plots per trait");
+  HistoryArgs ha;
+  history_cmd->add_option("--trait", ha.trait, "only this trait (traitbench list traits)");
+  history_cmd->add_option("--out", ha.out, "output folder")->default_val("traitbench-history");
+  history_cmd->add_option("--repository", ha.repository, "git checkout to read (default: the source folder of this binary)");
+
   auto* audit_cmd = app.add_subcommand("audit", "recompute the papers' printed figures from their rows");
   AuditArgs aa;
   audit_cmd->add_option("dir", aa.dir, "folder of paper-table CSVs (default: ../shared/paper-tables)");
@@ -178,6 +186,7 @@ int main(int argc, char** argv) {
     }
     if (compare_cmd->parsed()) return compare_command(ca);
     if (audit_cmd->parsed()) return audit_command(aa);
+    if (history_cmd->parsed()) return history_command(ha);
   } catch (const Error& e) {
     fmt::print(stderr, "traitbench: {}\n", e.what());
     return e.kind() == Error::Kind::Usage ? 2 : 1;

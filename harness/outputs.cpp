@@ -26,6 +26,7 @@ std::vector<SummaryRow> write_run_outputs(const fs::path& out, const RunResult& 
   files.emplace_back("summary.csv", summary_csv(summary));
   files.emplace_back("summary.json", summary_json(run, summary, by_group, fits, ctx));
   files.emplace_back("report.md", report_md(run, summary, by_group, fits, ctx, plots));
+  files.emplace_back("run.json", run_json(run, ctx.provenance, ctx.command_line, ctx.bootstrap.resamples));
   for (const auto& f : ctx.extra_files) files.push_back(f);
 
   std::error_code ec;

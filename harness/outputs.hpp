@@ -4,6 +4,8 @@
 //   summary.json  and calibration fits (harness/summary_files.hpp)
 //   report.md     tables in display units and scatter plots, plots/*.png
 //                 (harness/report_md.hpp)
+//   run.json      provenance: commit, dataset and truth hashes, methods and
+//                 options, seed, libraries, machine (harness/run_provenance.hpp)
 // plus the caller's extra files (a pipeline's). Every file is written
 // atomically and only after all of them are built, so a failure in building
 // leaves the previous outputs as they were. The table printed to the
@@ -18,6 +20,7 @@
 #include "harness/report_md.hpp"
 #include "harness/result_rows.hpp"
 #include "harness/results_file.hpp"
+#include "harness/run_provenance.hpp"
 #include "harness/summary.hpp"
 #include "harness/summary_files.hpp"
 #include "harness/terminal_table.hpp"
@@ -30,6 +33,7 @@ struct ReportContext {
   BootstrapOptions bootstrap;
   std::string extra_report;  // markdown appended to report.md (a pipeline's section)
   std::vector<std::pair<std::string, std::string>> extra_files;  // relative path, bytes: written with the rest
+  RunProvenance provenance;  // for run.json
 };
 
 // Writes all outputs into `out` (created if needed) and returns the summary

@@ -126,8 +126,10 @@ std::string plot_png(const PlotSpec& spec, const std::vector<PlotSeries>& series
                  cv::LINE_AA);
     }
     for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
-      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
-        cv::circle(img, {px(s.x[i]), py(s.y[i])}, 4, colour, 2, cv::LINE_AA);
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
+        const bool marked = i < s.highlight.size() && s.highlight[i];
+        cv::circle(img, {px(s.x[i]), py(s.y[i])}, marked ? 7 : 4, colour, marked ? cv::FILLED : 2, cv::LINE_AA);
+      }
     const int ly = top + 10 + 24 * static_cast<int>(k);
     cv::circle(img, {spec.width - right + 20, ly}, 5, colour, 2, cv::LINE_AA);
     text(img, s.name, {spec.width - right + 32, ly + 5}, 0.45);

@@ -13,6 +13,7 @@ namespace tb {
 struct PlotSeries {
   std::string name;
   std::vector<double> x, y;
+  std::vector<bool> highlight = {};  // points drawn as filled, larger markers (may be empty)
 };
 
 struct PlotSpec {

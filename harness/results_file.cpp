@@ -50,8 +50,10 @@ std::string results_csv(const RunResult& run) {
   return out;
 }
 
-std::vector<ResultRow> read_results_csv(const std::filesystem::path& path) {
-  const CsvTable t = read_csv(path);
+namespace {
+
+// `path` names the file (or "commit:path") in messages.
+std::vector<ResultRow> results_of(const CsvTable& t, const std::filesystem::path& path) {
   const std::vector<std::string> expected{"sample_id", "method", "trait", "truth", "estimate", "status", "error", "seconds"};
   for (const auto& c : expected)
     if (t.column(c) < 0) fail_input(fmt::format("merge: {}: not a results.csv: no column '{}'", path.string(), c));
@@ -85,6 +87,14 @@ std::vector<ResultRow> read_results_csv(const std::filesystem::path& path) {
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+}  // namespace
+
+std::vector<ResultRow> read_results_csv(const std::filesystem::path& path) { return results_of(read_csv(path), path); }
+
+std::vector<ResultRow> parse_results_csv(std::string_view text, const std::string& what) {
+  return results_of(parse_csv(text, what), what);
 }
 
 }  // namespace tb

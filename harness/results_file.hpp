@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "harness/result_rows.hpp"
@@ -25,6 +26,9 @@ namespace tb {
 // line on a malformed row (unknown trait, bad number, bad status, bad
 // details).
 [[nodiscard]] std::vector<ResultRow> read_results_csv(const std::filesystem::path& path);
+// The same from the file's text (a baseline read from git history); `what`
+// names it in messages.
+[[nodiscard]] std::vector<ResultRow> parse_results_csv(std::string_view text, const std::string& what);
 
 // The details cell: "" for none, else the compact JSON object.
 [[nodiscard]] std::string details_text(const std::map<std::string, double>& details);

@@ -1,5 +1,7 @@
 #include "harness/summary_files.hpp"
 
+#include "harness/run_provenance.hpp"
+
 #include <cmath>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -71,7 +73,8 @@ std::string summary_json(const RunResult& run, const std::vector<SummaryRow>& su
               {"shard", fmt::format("{}/{}", run.shard.index, run.shard.count)},
               {"bootstrap_resamples", ctx.bootstrap.resamples},
               {"bootstrap_seed", ctx.bootstrap.seed},
-              {"command", ctx.command_line}};
+              {"command", ctx.command_line},
+              {"truth_hash", run_truth_hash(run)}};
   j["summary"] = rows(summary);
   j["by_group"] = rows(by_group);
   nlohmann::json fit_rows = nlohmann::json::array();

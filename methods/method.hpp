@@ -47,11 +47,11 @@ struct MethodCall {
 
 // What a method is, apart from its options and its function.
 struct MethodInfo {
-  std::string id;
+  std::string id = {};
   Level level = Level::Leaf;
-  std::vector<Trait> traits;
-  Citation citation;
-  std::string summary;          // one line: what it does
+  std::vector<Trait> traits = {};
+  Citation citation = {};
+  std::string summary = {};     // one line: what it does
   bool deterministic = true;    // same sample + seed -> same values
 };
 

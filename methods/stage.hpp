@@ -63,9 +63,9 @@ struct StageReport {
 
 // What a stage is, apart from its options and its function.
 struct StageInfo {
-  std::string id;
-  Citation citation;
-  std::string summary;               // one line: what it does
+  std::string id = {};
+  Citation citation = {};
+  std::string summary = {};          // one line: what it does
   bool deterministic = true;         // same sample + seed -> same result
 };
 

@@ -25,8 +25,8 @@ endif()
 target_link_libraries(tb_tests PRIVATE CGAL::CGAL OpenMeshCore embree nanoflann::nanoflann yaml-cpp
   opencv_core opencv_imgproc TBB::tbb PNG::PNG)
 
-# The accuracy gate: the main job against results/baselines/builtin.
+# The accuracy gate: the standard suite against results/baselines/<job>/
+# (scripts/check_baseline.sh: per-sample paired comparison).
 add_test(NAME accuracy_baseline
-         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_baseline.sh $<TARGET_FILE:traitbench>
-                 ${PROJECT_SOURCE_DIR}/results/baselines/builtin)
-set_tests_properties(accuracy_baseline PROPERTIES TIMEOUT 600)
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_baseline.sh $<TARGET_FILE:traitbench>)
+set_tests_properties(accuracy_baseline PROPERTIES TIMEOUT 900)

@@ -101,6 +101,12 @@ struct CompareArgs {
 };
 int compare_command(const CompareArgs& args);
 
+// `history [--trait T] [--out DIR] [--repository DIR]`.
+struct HistoryArgs {
+  std::string trait, out = "traitbench-history", repository;  // repository empty: the source folder
+};
+int history_command(const HistoryArgs& args);
+
 // `audit [DIR] [--json] [--strict]`.
 struct AuditArgs {
   std::string dir;  // empty: default_paper_tables()

@@ -19,6 +19,7 @@ int merge_command(const MergeArgs& a) {
   ctx.command_line = a.command_line;
   ctx.bootstrap.resamples = a.bootstrap;
   ctx.bootstrap.seed = result.seed;  // the shards' run seed: the intervals of an unsharded run
+  ctx.provenance.dataset_root = a.dataset;
   fmt::print("{}", summary_table(write_run_outputs(a.out, result, ctx)));
   fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md\n", a.out);
   return 0;

@@ -96,6 +96,7 @@ int run_pipeline_command(const RunArgs& a) {
   const Dataset ds = read_announced(a.dataset);
   const auto result = run_pipeline(p, ds, opts);
   ReportContext ctx = report_context(fmt::format("traitbench pipeline {}: {}", p.name, ds.name), a, opts.seed);
+  ctx.provenance = {.dataset_root = a.dataset, .pipeline = p.name, .settings = opts.settings, .jobs = a.jobs};
   ctx.extra_report = pipeline_report_md(p, result);
   ctx.extra_files = {{"segmentation.csv", segmentation_csv(result)},
                      {"matches.csv", matches_csv(result)},
@@ -107,8 +108,8 @@ int run_pipeline_command(const RunArgs& a) {
              ds.name, result.plants.size(), level_name(p.level), stopped, result.run.rows.size(),
              failed_rows(result.run), result.run.wall_seconds);
   fmt::print("{}", summary_table(summary));
-  fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md, {0}/segmentation.csv, "
-             "{0}/matches.csv, {0}/stages.csv\n",
+  fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md, {0}/run.json, "
+             "{0}/segmentation.csv, {0}/matches.csv, {0}/stages.csv\n",
              a.out);
   return 0;
 }
@@ -132,12 +133,13 @@ int run_command(const RunArgs& a) {
                          ? dataset_from_samples("builtin-analytic-leaves", builtin_leaf_set(opts.seed))
                          : read_announced(a.dataset);
   const auto result = run_methods(ds, methods, opts);
-  const auto summary =
-      write_run_outputs(a.out, result, report_context(fmt::format("traitbench run: {}", ds.name), a, opts.seed));
+  ReportContext ctx = report_context(fmt::format("traitbench run: {}", ds.name), a, opts.seed);
+  ctx.provenance = {.dataset_root = a.dataset, .pipeline = "", .settings = opts.settings, .jobs = a.jobs};
+  const auto summary = write_run_outputs(a.out, result, ctx);
   fmt::print("{}: {} samples x {} methods, {} result rows ({} failed), {:.2f} s\n\n", ds.name, result.samples,
              result.methods.size(), result.rows.size(), failed_rows(result), result.wall_seconds);
   fmt::print("{}", summary_table(summary));
-  fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md\n", a.out);
+  fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md, {0}/run.json\n", a.out);
   return 0;
 }
 
