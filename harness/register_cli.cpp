@@ -14,7 +14,7 @@
 #include "datasets/write.hpp"
 #include "harness/plots.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/registration.hpp"
+#include "methods/stage/reg/icp.hpp"
 
 namespace tb {
 namespace {

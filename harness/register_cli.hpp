@@ -1,7 +1,7 @@
 // `traitbench register`: one views directory (datasets/views.hpp: synth's
 // poses.csv views or real depth frames described by a views.csv) merged
 // into one registered cloud by the registration stages
-// (methods/stage/registration.hpp), optionally with a picture of it:
+// (methods/stage/reg/icp.hpp), optionally with a picture of it:
 //   traitbench register --views DIR --out CLOUD.ply [--axis] [--icp]
 //                       [--picture FILE.png] [--set STAGE.KEY=VALUE ...]
 // Stages, in this order: reg.turntable_axis (--axis: the axis estimated

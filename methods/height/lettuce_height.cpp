@@ -8,8 +8,8 @@
 #include "core/error.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/lettuce_hsi.hpp"
-#include "methods/stage/pot_cone.hpp"
+#include "methods/stage/filter/hsi_plant.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
 
 namespace tb {
 namespace {

@@ -3,8 +3,8 @@
 // (2.3.3, Alg. 2-3); corn-kinect's stalk ellipse stem segmentation,
 // seg.stem_ellipse.
 #include "methods/stage.hpp"
-#include "methods/stage/corn_leaf_cut.hpp"
-#include "methods/stage/stem_ellipse.hpp"
+#include "methods/stage/seg/corn_leaf_cut.hpp"
+#include "methods/stage/seg/stem_ellipse.hpp"
 
 namespace tb {
 

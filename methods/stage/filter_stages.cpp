@@ -1,11 +1,11 @@
 // Registration of the cleanup and smoothing stages: filter.box,
 // filter.colour, filter.statistical_outlier, filter.radius_outlier,
-// filter.voxel (methods/stage/filters.hpp), smooth.mls (mls.hpp) and the
+// filter.voxel (methods/stage/filter/voxel.hpp), smooth.mls (mls.hpp) and the
 // filter.mie stand-in (mie.hpp).
 #include "methods/stage.hpp"
-#include "methods/stage/filters.hpp"
-#include "methods/stage/mie.hpp"
-#include "methods/stage/mls.hpp"
+#include "methods/stage/filter/voxel.hpp"
+#include "methods/stage/filter/mie.hpp"
+#include "methods/stage/smooth/mls.hpp"
 
 namespace tb {
 

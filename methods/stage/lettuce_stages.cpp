@@ -3,8 +3,8 @@
 // with soil and in-pot segmentation). Each lives in its own header/source
 // pair.
 #include "methods/stage.hpp"
-#include "methods/stage/lettuce_hsi.hpp"
-#include "methods/stage/pot_cone.hpp"
+#include "methods/stage/filter/hsi_plant.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
 
 namespace tb {
 

@@ -4,8 +4,8 @@
 // curvature) and seg.region_growing (II-F, III-C, with corn-kinect's rule:
 // the canopy grown into leaves). Each lives in its own header/source pair.
 #include "methods/stage.hpp"
-#include "methods/stage/leaf_regions.hpp"
-#include "methods/stage/stem_don.hpp"
+#include "methods/stage/seg/region_growing.hpp"
+#include "methods/stage/seg/stem_don.hpp"
 
 namespace tb {
 

@@ -2,7 +2,7 @@
 // (corn-tof 2.1.3, lettuce-kinect 2.2, corn-kinect) and reg.icp (corn-tof
 // 2.1.4); they live in methods/stage/registration.{hpp,cpp}.
 #include "methods/stage.hpp"
-#include "methods/stage/registration.hpp"
+#include "methods/stage/reg/icp.hpp"
 
 namespace tb {
 

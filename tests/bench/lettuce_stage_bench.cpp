@@ -28,8 +28,8 @@
 
 #include "core/random.hpp"
 #include "methods/height/lettuce_height.hpp"
-#include "methods/stage/lettuce_hsi.hpp"
-#include "methods/stage/pot_cone.hpp"
+#include "methods/stage/filter/hsi_plant.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
 #include "synthetic/presets.hpp"
 
 namespace {

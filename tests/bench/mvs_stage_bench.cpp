@@ -30,8 +30,8 @@
 
 #include "core/random.hpp"
 #include "methods/common/graph.hpp"
-#include "methods/stage/leaf_regions.hpp"
-#include "methods/stage/stem_don.hpp"
+#include "methods/stage/seg/region_growing.hpp"
+#include "methods/stage/seg/stem_don.hpp"
 
 namespace {
 

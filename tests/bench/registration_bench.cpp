@@ -1,4 +1,4 @@
-// Multi-view registration (methods/stage/registration.hpp) at 10k, 100k and
+// Multi-view registration (methods/stage/reg/icp.hpp) at 10k, 100k and
 // 1M points, beside PCL in the same run:
 //   our point-to-point ICP (nanoflann k-d tree, TBB correspondences, Eigen
 //       umeyama) and pcl::IterativeClosestPoint on the same pair, with the
@@ -22,7 +22,7 @@
 #include <numbers>
 
 #include "core/random.hpp"
-#include "methods/stage/registration.hpp"
+#include "methods/stage/reg/icp.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The cleanup and smoothing stages (methods/stage/filters.hpp, mls.hpp,
+// The cleanup and smoothing stages (methods/stage/filter/voxel.hpp, mls.hpp,
 // mie.hpp) at 10k, 100k and 1M points, each beside PCL's equivalent in the
 // same run (performance.md's cloud: an elliptic leaf 12 x 6 cm bent on a
 // 10 cm arc, 0.5 mm noise, points in random order; plus 1 % outliers in a box
@@ -33,9 +33,9 @@
 #include <map>
 
 #include "core/random.hpp"
-#include "methods/stage/filters.hpp"
-#include "methods/stage/mie.hpp"
-#include "methods/stage/mls.hpp"
+#include "methods/stage/filter/voxel.hpp"
+#include "methods/stage/filter/mie.hpp"
+#include "methods/stage/smooth/mls.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "methods/height/lettuce_height.hpp"
-#include "methods/stage/lettuce_hsi.hpp"
-#include "methods/stage/pot_cone.hpp"
+#include "methods/stage/filter/hsi_plant.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"
 

@@ -1,4 +1,4 @@
-#include "methods/stage/registration.hpp"
+#include "methods/stage/reg/icp.hpp"
 
 #include "core/turntable.hpp"
 

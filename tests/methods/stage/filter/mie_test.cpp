@@ -1,5 +1,5 @@
 // filter.mie, our stand-in for lettuce-kinect 2.4.1's multi-view
-// interference elimination (methods/stage/mie.hpp): two parallel planes 4 mm
+// interference elimination (methods/stage/filter/mie.hpp): two parallel planes 4 mm
 // apart (a scattering double layer) become one layer at the middle; a single
 // noisy plane stays nearly as it was; the two layers of a thin bent sheet
 // meet at its mid-surface; two leaves 3 cm apart are not touched; a thin
@@ -17,7 +17,7 @@
 #include "core/random.hpp"
 #include "core/sample.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/mie.hpp"
+#include "methods/stage/filter/mie.hpp"
 #include "support/errors.hpp"
 
 using namespace tb;

@@ -1,4 +1,4 @@
-// The cleanup stages (methods/stage/filters.hpp): filter.box on points at and
+// The cleanup stages (methods/stage/filter/voxel.hpp): filter.box on points at and
 // beside its closed bounds; filter.colour on constructed colours (shaded leaf
 // greens kept, near white and near black removed); filter.statistical_outlier
 // and filter.radius_outlier against a brute-force oracle and against PCL's
@@ -29,7 +29,7 @@
 #include "core/random.hpp"
 #include "core/sample.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/filters.hpp"
+#include "methods/stage/filter/voxel.hpp"
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/scene.hpp"

@@ -20,7 +20,7 @@
 #include "datasets/views.hpp"
 #include "harness/synth.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/registration.hpp"
+#include "methods/stage/reg/icp.hpp"
 #include "support/errors.hpp"
 #include "support/temp_dir.hpp"
 #include "synthetic/plant.hpp"

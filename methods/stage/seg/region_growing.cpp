@@ -2,7 +2,7 @@
 // segmentation (II-F, III-C) with corn-kinect's region growing rule; see
 // leaf_regions.hpp for every step and choice. Ours with nanoflann + TBB,
 // PCL's RegionGrowing beside it.
-#include "methods/stage/leaf_regions.hpp"
+#include "methods/stage/seg/region_growing.hpp"
 
 #include <pcl/features/normal_3d.h>
 #include <pcl/point_cloud.h>

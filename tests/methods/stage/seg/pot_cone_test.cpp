@@ -13,8 +13,8 @@
 #include <numbers>
 
 #include "core/random.hpp"
-#include "methods/stage/lettuce_hsi.hpp"
-#include "methods/stage/pot_cone.hpp"
+#include "methods/stage/filter/hsi_plant.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
 #include "support/errors.hpp"
 #include "synthetic/plant_parts.hpp"
 #include "synthetic/presets.hpp"

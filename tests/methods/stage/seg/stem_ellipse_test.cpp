@@ -12,7 +12,7 @@
 
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/stem_ellipse.hpp"
+#include "methods/stage/seg/stem_ellipse.hpp"
 #include "support/corn_plants.hpp"
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"

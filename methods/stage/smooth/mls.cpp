@@ -1,4 +1,4 @@
-#include "methods/stage/mls.hpp"
+#include "methods/stage/smooth/mls.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "core/sample.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/filters.hpp"
+#include "methods/stage/filter/voxel.hpp"
 
 namespace tb {
 namespace {

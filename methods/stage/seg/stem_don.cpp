@@ -1,7 +1,7 @@
 // seg.stem_don: difference-of-normals stem removal, Euclidean clusters and
 // fill-back (mvs-ornamentals II-E, III-B; see stem_don.hpp for every step
 // and choice). Ours with nanoflann + TBB, and PCL's pipeline beside it.
-#include "methods/stage/stem_don.hpp"
+#include "methods/stage/seg/stem_don.hpp"
 
 #include <pcl/common/io.h>
 #include <pcl/features/don.h>

@@ -1,4 +1,4 @@
-// smooth.mls (methods/stage/mls.hpp): a noisy tilted plane (noise sd reduced
+// smooth.mls (methods/stage/smooth/mls.hpp): a noisy tilted plane (noise sd reduced
 // at least 5-fold in the interior, no drift), a sphere and a cylinder of
 // known radius (bias against the bound r^4 / (8 R^3), the largest quartic
 // term a quadratic height field cannot follow in the ball), agreement with
@@ -20,7 +20,7 @@
 #include "core/random.hpp"
 #include "core/sample.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/mls.hpp"
+#include "methods/stage/smooth/mls.hpp"
 #include "support/errors.hpp"
 
 using namespace tb;

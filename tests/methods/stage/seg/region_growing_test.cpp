@@ -23,8 +23,8 @@
 
 #include "core/random.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/leaf_regions.hpp"
-#include "methods/stage/stem_don.hpp"
+#include "methods/stage/seg/region_growing.hpp"
+#include "methods/stage/seg/stem_don.hpp"
 #include "support/errors.hpp"
 #include "support/shared_data.hpp"
 #include "synthetic/presets.hpp"

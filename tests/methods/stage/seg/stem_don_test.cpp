@@ -16,7 +16,7 @@
 
 #include "core/random.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/stem_don.hpp"
+#include "methods/stage/seg/stem_don.hpp"
 #include "support/errors.hpp"
 #include "support/shared_data.hpp"
 #include "synthetic/presets.hpp"

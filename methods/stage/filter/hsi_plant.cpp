@@ -1,4 +1,4 @@
-#include "methods/stage/lettuce_hsi.hpp"
+#include "methods/stage/filter/hsi_plant.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

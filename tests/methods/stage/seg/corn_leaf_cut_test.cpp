@@ -14,7 +14,7 @@
 #include <numbers>
 
 #include "methods/stage.hpp"
-#include "methods/stage/corn_leaf_cut.hpp"
+#include "methods/stage/seg/corn_leaf_cut.hpp"
 #include "support/corn_plants.hpp"
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"

@@ -25,7 +25,7 @@
 #include <numbers>
 
 #include "core/random.hpp"
-#include "methods/stage/lettuce_hsi.hpp"
+#include "methods/stage/filter/hsi_plant.hpp"
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/scene.hpp"

@@ -1,4 +1,4 @@
-#include "methods/stage/filters.hpp"
+#include "methods/stage/filter/voxel.hpp"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>

@@ -1,4 +1,4 @@
-#include "methods/stage/stem_ellipse.hpp"
+#include "methods/stage/seg/stem_ellipse.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "methods/stage/pot_cone.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/lettuce_hsi.hpp"
+#include "methods/stage/filter/hsi_plant.hpp"
 
 namespace tb {
 namespace {

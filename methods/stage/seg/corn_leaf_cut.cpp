@@ -1,4 +1,4 @@
-#include "methods/stage/corn_leaf_cut.hpp"
+#include "methods/stage/seg/corn_leaf_cut.hpp"
 
 #include <algorithm>
 #include <cmath>
