@@ -33,8 +33,11 @@
 #include <map>
 
 #include "core/random.hpp"
-#include "methods/stage/filter/voxel.hpp"
+#include "methods/stage/common/morton_point_index.hpp"
 #include "methods/stage/filter/mie.hpp"
+#include "methods/stage/filter/radius_outlier.hpp"
+#include "methods/stage/filter/statistical_outlier.hpp"
+#include "methods/stage/filter/voxel.hpp"
 #include "methods/stage/smooth/mls.hpp"
 
 namespace {
@@ -90,7 +93,7 @@ std::size_t size_of(const benchmark::State& state) { return static_cast<std::siz
 void BM_knn_floor(benchmark::State& state) {
   const auto& c = leaf(size_of(state)).cloud;
   for (auto _ : state) {
-    const tb::stage_internal::SpatialIndex index(c.points);
+    const tb::MortonPointIndex index(c.points, 16);
     std::vector<double> out(c.size());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, c.size(), 1024), [&](const auto& r) {
       std::uint32_t pos[11];

@@ -11,41 +11,31 @@
 #include <numbers>
 
 #include "core/error.hpp"
-#include "methods/stage.hpp"
+#include "core/sample.hpp"
 
 namespace tb {
 namespace {
 
 constexpr const char* kId = "filter.hsi_plant";
 
-void check(const HsiPlantOptions& o) {
-  const auto unit = [](double v) { return v >= 0.0 && v <= 1.0; };
-  if (!unit(o.plant_min_saturation) || !unit(o.plant_min_intensity) || !unit(o.non_plant_max_saturation))
-    fail(fmt::format("{}: thresholds must lie in [0, 1], got plant_min_saturation {}, plant_min_intensity {}, "
-                     "non_plant_max_saturation {}",
-                     kId, o.plant_min_saturation, o.plant_min_intensity, o.non_plant_max_saturation));
-  if (!(o.smooth_radius >= 0.0 && o.smooth_radius <= 0.1))
-    fail(fmt::format("{}: smooth_radius must lie in [0, 0.1] m, got {}", kId, o.smooth_radius));
-}
-
-const OptionBinder<HsiPlantOptions>& binder() {
-  static const OptionBinder<HsiPlantOptions> b = [] {
-    OptionBinder<HsiPlantOptions> o;
-    o.option("plant_min_saturation", &HsiPlantOptions::plant_min_saturation, 0.0, 1.0, "",
-             "eq. 1: plant needs S above this", "lettuce-kinect 2.3, eq. 1 (printed '01l', read 0.1)");
-    o.option("plant_min_intensity", &HsiPlantOptions::plant_min_intensity, 0.0, 1.0, "",
-             "eq. 1: plant needs I above this", "lettuce-kinect 2.3, eq. 1");
-    o.option("non_plant_max_saturation", &HsiPlantOptions::non_plant_max_saturation, 0.0, 1.0, "",
-             "eq. 2: S below this is non-plant", "lettuce-kinect 2.3, eq. 2 (printed '0l', read 0.1)");
-    o.option("smooth_radius", &HsiPlantOptions::smooth_radius, 0.0, 0.1, "m",
-             "radius of the colour smoothing before the test; 0 = raw colours",
-             "ours: 2.3 smooths 'using a neighbor-based weighting method' it does not give; 2 Kinect pixels at 0.75 m");
-    return o;
-  }();
-  return b;
-}
-
 }  // namespace
+
+const OptionTable<HsiPlantOptions>& HsiPlantOptions::table() {
+  using O = HsiPlantOptions;
+  static const auto t =
+      OptionTable<O>()
+          .option("plant_min_saturation", &O::plant_min_saturation, Range::closed(0, 1), "",
+                  "eq. 1: plant needs S above this", "lettuce-kinect 2.3, eq. 1 (printed '01l', read 0.1)")
+          .option("plant_min_intensity", &O::plant_min_intensity, Range::closed(0, 1), "",
+                  "eq. 1: plant needs I above this", "lettuce-kinect 2.3, eq. 1")
+          .option("non_plant_max_saturation", &O::non_plant_max_saturation, Range::closed(0, 1), "",
+                  "eq. 2: S below this is non-plant", "lettuce-kinect 2.3, eq. 2 (printed '0l', read 0.1)")
+          .option("smooth_radius", &O::smooth_radius, Range::closed(0, 0.1), "m",
+                  "radius of the colour smoothing before the test; 0 = raw colours",
+                  "ours: 2.3 smooths 'using a neighbor-based weighting method' it does not give; 2 Kinect pixels at "
+                  "0.75 m");
+  return t;
+}
 
 Hsi rgb_to_hsi(double r, double g, double b) noexcept {
   Hsi c;
@@ -72,8 +62,8 @@ bool hsi_is_non_plant(const Hsi& c, const HsiPlantOptions& o) noexcept {
 
 std::vector<Eigen::Vector3f> smoothed_colours(const PointCloud& cloud, double radius) {
   if (!cloud.has_colors() || cloud.colors.size() != cloud.size())
-    fail(fmt::format("{}: the cloud needs one colour per point, got {} colours for {} points", kId,
-                     cloud.colors.size(), cloud.size()));
+    fail(fmt::format("the cloud needs one colour per point, got {} colours for {} points", cloud.colors.size(),
+                     cloud.size()));
   const std::size_t n = cloud.size();
   std::vector<Eigen::Vector3f> out(n);
   const auto raw = [&](std::size_t i) {
@@ -91,12 +81,12 @@ std::vector<Eigen::Vector3f> smoothed_colours(const PointCloud& cloud, double ra
   // is several times faster than a k-d tree's radius search.
   Vec3 lo = cloud.points[0], hi = lo;
   for (const auto& p : cloud.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  if (!lo.allFinite() || !hi.allFinite()) fail(fmt::format("{}: the cloud has a non-finite point", kId));
+  if (!lo.allFinite() || !hi.allFinite()) fail("the cloud has a non-finite point");
   const Vec3 extent = (hi - lo) / radius;
   const double cells = (extent.x() + 3) * (extent.y() + 3) * (extent.z() + 3);
   if (!(cells < 4e18))
-    fail(fmt::format("{}: smooth_radius {} m is too small for the cloud's extent ({:.3g} x {:.3g} x {:.3g} m)", kId,
-                     radius, hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z()));
+    fail(fmt::format("smooth_radius {} m is too small for the cloud's extent ({:.3g} x {:.3g} x {:.3g} m)", radius,
+                     hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z()));
   // Cell coordinates start at 1 so that the neighbours' at -1 stay >= 0.
   const auto ny = static_cast<std::int64_t>(extent.y()) + 3, nz = static_cast<std::int64_t>(extent.z()) + 3;
   std::vector<std::array<std::int64_t, 3>> cell(n);
@@ -146,9 +136,9 @@ std::vector<Eigen::Vector3f> smoothed_colours(const PointCloud& cloud, double ra
 }
 
 HsiSplit hsi_plant_split(const PointCloud& cloud, const HsiPlantOptions& options) {
-  check(options);
+  HsiPlantOptions::table().check(options);
   if (!cloud.has_colors())
-    fail(fmt::format("{}: the cloud has no colours ({} points); the HSI models need RGB", kId, cloud.size()));
+    fail(fmt::format("the cloud has no colours ({} points); the HSI models need RGB", cloud.size()));
   HsiSplit split;
   const auto classify = [&](std::size_t i, const Hsi& c) {
     const bool plant = hsi_is_plant(c, options), non_plant = hsi_is_non_plant(c, options);
@@ -163,39 +153,36 @@ HsiSplit hsi_plant_split(const PointCloud& cloud, const HsiPlantOptions& options
       classify(i, rgb_to_hsi(colours[i].x(), colours[i].y(), colours[i].z()));
   } else {
     if (cloud.colors.size() != cloud.size())
-      fail(fmt::format("{}: the cloud needs one colour per point, got {} colours for {} points", kId,
-                       cloud.colors.size(), cloud.size()));
+      fail(fmt::format("the cloud needs one colour per point, got {} colours for {} points", cloud.colors.size(),
+                       cloud.size()));
     for (std::size_t i = 0; i < cloud.size(); ++i) classify(i, rgb_to_hsi(cloud.colors[i]));
   }
   return split;
 }
 
-void register_filter_hsi_plant(StageCatalogue& registry) {
-  Stage s;
-  s.id = kId;
-  s.citation = {"lettuce-kinect", "2.3, eq. 1-2"};
-  s.summary = "plant / non-plant split by the paper's HSI quadric models; the cloud becomes the plant, parts "
-              "non_plant and hsi_ambiguous";
-  s.options = binder().specs();
-  s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
-    const HsiPlantOptions o = binder().apply(kId, call.settings);
-    sample.cloud.validate(kId);
-    const HsiSplit split = hsi_plant_split(sample.cloud, o);
-    PointCloud plant = sample.cloud.subset(split.plant);
-    sample.parts[kPartNonPlant] = sample.cloud.subset(split.non_plant);
-    sample.parts[kPartHsiAmbiguous] = sample.cloud.subset(split.ambiguous);
-    const std::size_t total = sample.cloud.size();
-    sample.cloud = std::move(plant);
-    report.values["plant_points"] = static_cast<double>(split.plant.size());
-    report.values["non_plant_points"] = static_cast<double>(split.non_plant.size());
-    report.values["ambiguous_points"] = static_cast<double>(split.ambiguous.size());
-    report.values["both_points"] = static_cast<double>(split.both);
-    report.notes.push_back(fmt::format("{}: {} plant, {} non-plant, {} ambiguous of {} points ({} in both; colours "
-                                       "smoothed over {} m)",
-                                       kId, split.plant.size(), split.non_plant.size(), split.ambiguous.size(), total,
-                                       split.both, o.smooth_radius));
-  };
-  registry.add(std::move(s));
+Stage filter_hsi_plant_stage() {
+  return make_stage<HsiPlantOptions>(
+      {.id = kId,
+       .citation = {"lettuce-kinect", "2.3, eq. 1-2"},
+       .summary = "plant / non-plant split by the paper's HSI quadric models; the cloud becomes the plant, parts "
+                  "non_plant and hsi_ambiguous"},
+      [](Sample& sample, const HsiPlantOptions& o, StageReport& report) {
+        sample.cloud.validate(kId);
+        const HsiSplit split = hsi_plant_split(sample.cloud, o);
+        PointCloud plant = sample.cloud.subset(split.plant);
+        sample.parts[kPartNonPlant] = sample.cloud.subset(split.non_plant);
+        sample.parts[kPartHsiAmbiguous] = sample.cloud.subset(split.ambiguous);
+        const std::size_t total = sample.cloud.size();
+        sample.cloud = std::move(plant);
+        report.values["plant_points"] = static_cast<double>(split.plant.size());
+        report.values["non_plant_points"] = static_cast<double>(split.non_plant.size());
+        report.values["ambiguous_points"] = static_cast<double>(split.ambiguous.size());
+        report.values["both_points"] = static_cast<double>(split.both);
+        report.notes.push_back(fmt::format("{}: {} plant, {} non-plant, {} ambiguous of {} points ({} in both; "
+                                           "colours smoothed over {} m)",
+                                           kId, split.plant.size(), split.non_plant.size(), split.ambiguous.size(),
+                                           total, split.both, o.smooth_radius));
+      });
 }
 
 }  // namespace tb

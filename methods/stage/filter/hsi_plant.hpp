@@ -51,7 +51,7 @@
 //       about two Kinect v2 pixel spacings at the paper's 0.75 m; 0 tests
 //       the raw colours. On the synthetic scans, whose colours have no view
 //       inconsistency to smooth away, it changes the rates by -0.2 to +0.5 %
-//       (tests/methods/stage_hsi_test.cpp).
+//       (tests/methods/stage/filter/hsi_plant_test.cpp).
 //
 // Preconditions: the cloud has one colour per point. Deterministic; the
 // smoothing runs in parallel, each point's result independent of the
@@ -65,10 +65,10 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "methods/options.hpp"
+#include "methods/stage.hpp"
 
 namespace tb {
-
-class StageCatalogue;
 
 // The part filter.hsi_plant leaves beside the plant (which becomes the
 // sample's cloud): the points of eq. 2. Points of neither model go to
@@ -97,10 +97,11 @@ inline constexpr HsiQuadric kHsiNonPlantSurface{0.6475, -2.777, -0.2797, 3.714, 
 }
 
 struct HsiPlantOptions {
-  double plant_min_saturation = 0.1;      // eq. 1: S > this, [0, 1] (lettuce-kinect 2.3; "01l" read 0.1)
-  double plant_min_intensity = 0.05;      // eq. 1: I > this, [0, 1] (lettuce-kinect 2.3)
-  double non_plant_max_saturation = 0.1;  // eq. 2: S < this, [0, 1] (lettuce-kinect 2.3; "0l" read 0.1)
-  double smooth_radius = 0.004;           // m, colour smoothing radius, [0, 0.1]; 0 = raw colours (ours)
+  double plant_min_saturation = 0.1;      // eq. 1: S > this ("01l" read 0.1)
+  double plant_min_intensity = 0.05;      // eq. 1: I > this
+  double non_plant_max_saturation = 0.1;  // eq. 2: S < this ("0l" read 0.1)
+  double smooth_radius = 0.004;           // m, colour smoothing radius; 0 = raw colours
+  [[nodiscard]] static const OptionTable<HsiPlantOptions>& table();
 };
 
 // Eq. 1 and eq. 2 on one HSI colour.
@@ -117,17 +118,17 @@ struct HsiSplit {
   std::size_t both = 0;  // points in plant and in non_plant
 };
 
-// Throws tb::Error naming filter.hsi_plant when the cloud has no colours or
-// an option is outside its range.
+// Throws tb::Error naming the value when the cloud has no colours or an
+// option is outside its range.
 [[nodiscard]] HsiSplit hsi_plant_split(const PointCloud& cloud, const HsiPlantOptions& options = {});
 
 // The colours the test sees: each point's weighted mean RGB over the points
 // within `radius` (see above); radius 0 returns the raw colours.
 [[nodiscard]] std::vector<Eigen::Vector3f> smoothed_colours(const PointCloud& cloud, double radius);
 
-// The stage: the sample's cloud becomes the plant (eq. 1), parts
-// "non_plant" (eq. 2) and "hsi_ambiguous" (neither) are set; colours,
-// normals and labels travel with their points.
-void register_filter_hsi_plant(StageCatalogue& registry);
+// The catalogue entry (methods/stage/catalogue.cpp): the sample's cloud
+// becomes the plant (eq. 1), parts "non_plant" (eq. 2) and "hsi_ambiguous"
+// (neither) are set; colours, normals and labels travel with their points.
+[[nodiscard]] Stage filter_hsi_plant_stage();
 
 }  // namespace tb

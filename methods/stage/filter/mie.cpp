@@ -12,55 +12,23 @@
 
 #include "core/error.hpp"
 #include "core/sample.hpp"
-#include "methods/stage.hpp"
-#include "methods/stage/filter/voxel.hpp"
+#include "methods/stage/common/cloud_checks.hpp"
+#include "methods/stage/common/morton_point_index.hpp"
 
 namespace tb {
 namespace {
 
 constexpr const char* kId = "filter.mie";
 
-void check(const MieOptions& o) {
-  if (o.iterations < 1 || o.iterations > 100)
-    fail(fmt::format("{}: iterations must lie in [1, 100], got {}", kId, o.iterations));
-  if (!(o.radius > 0.0 && o.radius <= 1.0)) fail(fmt::format("{}: radius must lie in (0, 1] m, got {}", kId, o.radius));
-  if (!(o.min_separation >= 0.0 && o.min_separation <= 1.0))
-    fail(fmt::format("{}: min_separation must lie in [0, 1] m, got {}", kId, o.min_separation));
-  if (!(o.max_separation > o.min_separation && o.max_separation <= 1.0))
-    fail(fmt::format("{}: max_separation must lie in (min_separation = {}, 1] m, got {}", kId, o.min_separation,
+// The one constraint between the options (each one's range is in the table).
+void check_separations(const MieOptions& o) {
+  if (!(o.max_separation > o.min_separation))
+    fail(fmt::format("max_separation must lie in (min_separation = {}, 1] m, got {}", o.min_separation,
                      o.max_separation));
-  if (!(o.bimodality >= 0.0 && o.bimodality <= 100.0))
-    fail(fmt::format("{}: bimodality must lie in [0, 100], got {}", kId, o.bimodality));
-  if (!(o.min_layer_fraction > 0.0 && o.min_layer_fraction <= 0.5))
-    fail(fmt::format("{}: min_layer_fraction must lie in (0, 0.5], got {}", kId, o.min_layer_fraction));
-  if (o.min_neighbours < 4 || o.min_neighbours > 1000000)
-    fail(fmt::format("{}: min_neighbours must lie in [4, 1e6], got {}", kId, o.min_neighbours));
-}
-
-const OptionBinder<MieOptions>& binder() {
-  static const OptionBinder<MieOptions> b = [] {
-    OptionBinder<MieOptions> o;
-    o.option("iterations", &MieOptions::iterations, 1, 100, "count", "IterationTimes: most iterations",
-             "lettuce-kinect 2.4.1");
-    o.option("radius", &MieOptions::radius, 1e-9, 1.0, "m", "neighbourhood radius",
-             "ours: lettuce-kinect's MlsRadius; sees both layers up to max_separation");
-    o.option("min_separation", &MieOptions::min_separation, 0.0, 1.0, "m", "layers closer than this are one",
-             "ours: twice a Kinect v2 depth noise sd");
-    o.option("max_separation", &MieOptions::max_separation, 0.0, 1.0, "m",
-             "layers farther apart are two leaves, left alone", "ours");
-    o.option("bimodality", &MieOptions::bimodality, 0.0, 100.0, "",
-             "Ashman's D two layers need (one Gaussian layer 2.65, slab 3.46, stem 4.13)", "ours");
-    o.option("min_layer_fraction", &MieOptions::min_layer_fraction, 1e-6, 0.5, "",
-             "fewest of the neighbours in each layer", "ours");
-    o.option("min_neighbours", &MieOptions::min_neighbours, 4, 1e6, "count", "fewer neighbours: not tested",
-             "ours");
-    return o;
-  }();
-  return b;
 }
 
 // The displacement of point p along its local normal, or zero.
-Vec3 collapse_step(const Vec3& p, std::span<const Vec3> pts, const std::vector<std::pair<std::uint32_t, double>>& nb,
+Vec3 collapse_step(const Vec3& p, std::span<const Vec3> pts, const std::vector<Neighbour>& nb,
                    const MieOptions& o, std::vector<double>& t) {
   const std::size_t count = nb.size();
   if (count < static_cast<std::size_t>(o.min_neighbours)) return Vec3::Zero();
@@ -128,8 +96,30 @@ Vec3 collapse_step(const Vec3& p, std::span<const Vec3> pts, const std::vector<s
 
 }  // namespace
 
+const OptionTable<MieOptions>& MieOptions::table() {
+  using O = MieOptions;
+  static const auto t =
+      OptionTable<O>()
+          .option("iterations", &O::iterations, Range::closed(1, 100), "count", "IterationTimes: most iterations",
+                  "lettuce-kinect 2.4.1")
+          .option("radius", &O::radius, Range::open_closed(0, 1), "m", "neighbourhood radius",
+                  "ours: lettuce-kinect's MlsRadius; sees both layers up to max_separation")
+          .option("min_separation", &O::min_separation, Range::closed(0, 1), "m", "layers closer than this are one",
+                  "ours: twice a Kinect v2 depth noise sd")
+          .option("max_separation", &O::max_separation, Range::closed(0, 1), "m",
+                  "layers farther apart are two leaves, left alone; above min_separation", "ours")
+          .option("bimodality", &O::bimodality, Range::closed(0, 100), "",
+                  "Ashman's D two layers need (one Gaussian layer 2.65, slab 3.46, stem 4.13)", "ours")
+          .option("min_layer_fraction", &O::min_layer_fraction, Range::open_closed(0, 0.5), "",
+                  "fewest of the neighbours in each layer", "ours")
+          .option("min_neighbours", &O::min_neighbours, Range::closed(4, 1e6), "count",
+                  "fewer neighbours: not tested", "ours");
+  return t;
+}
+
 MieResult mie_collapse(std::span<const Vec3> points, const MieOptions& o) {
-  check(o);
+  MieOptions::table().check(o);
+  check_separations(o);
   check_points(points, kId);
   const std::size_t n = points.size();
   MieResult r;
@@ -137,10 +127,10 @@ MieResult mie_collapse(std::span<const Vec3> points, const MieOptions& o) {
   std::vector<char> ever(n, 0);
   const double r2 = o.radius * o.radius;
   for (int it = 0; it < o.iterations; ++it) {
-    const stage_internal::SpatialIndex index(r.points);
+    const MortonPointIndex index(r.points, 16);
     std::vector<Vec3> step(n, Vec3::Zero());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
-      std::vector<std::pair<std::uint32_t, double>> nb;
+      std::vector<Neighbour> nb;
       std::vector<double> t;
       for (std::size_t p = range.begin(); p != range.end(); ++p) {
         const Vec3& q = index.sorted()[p];
@@ -166,27 +156,24 @@ MieResult mie_collapse(std::span<const Vec3> points, const MieOptions& o) {
   return r;
 }
 
-void register_filter_mie(StageCatalogue& registry) {
-  Stage s;
-  s.id = kId;
-  s.citation = {"lettuce-kinect", "2.4.1 (multi-view interference elimination, IterationTimes 6; algorithm ours)"};
-  s.summary = "STAND-IN for lettuce-kinect's MIE (algorithm ours): iterative collapse of double layers onto their "
-              "mid-surface";
-  s.options = binder().specs();
-  s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
-    const MieOptions o = binder().apply(kId, call.settings);
-    check_cloud(sample.cloud, kId);
-    MieResult r = mie_collapse(sample.cloud.points, o);
-    sample.cloud.points = std::move(r.points);
-    report.values["moved_points"] = static_cast<double>(r.moved_points);
-    report.values["iterations_run"] = static_cast<double>(r.iterations_run);
-    report.values["max_shift"] = r.max_shift;
-    report.notes.push_back(fmt::format("{} (stand-in, ours): {} of {} points moved in {} iterations (at most {}), "
-                                       "max shift {:.3g} m",
-                                       kId, r.moved_points, sample.cloud.size(), r.iterations_run, o.iterations,
-                                       r.max_shift));
-  };
-  registry.add(std::move(s));
+Stage filter_mie_stage() {
+  return make_stage<MieOptions>(
+      {.id = kId,
+       .citation = {"lettuce-kinect", "2.4.1 (multi-view interference elimination, IterationTimes 6; algorithm ours)"},
+       .summary = "STAND-IN for lettuce-kinect's MIE (algorithm ours): iterative collapse of double layers onto their "
+                  "mid-surface"},
+      [](Sample& sample, const MieOptions& o, StageReport& report) {
+        check_cloud(sample.cloud, kId);
+        MieResult r = mie_collapse(sample.cloud.points, o);
+        sample.cloud.points = std::move(r.points);
+        report.values["moved_points"] = static_cast<double>(r.moved_points);
+        report.values["iterations_run"] = static_cast<double>(r.iterations_run);
+        report.values["max_shift"] = r.max_shift;
+        report.notes.push_back(fmt::format("{} (stand-in, ours): {} of {} points moved in {} iterations (at most {}), "
+                                           "max shift {:.3g} m",
+                                           kId, r.moved_points, sample.cloud.size(), r.iterations_run, o.iterations,
+                                           r.max_shift));
+      });
 }
 
 }  // namespace tb

@@ -41,8 +41,9 @@
 //
 // Preconditions: finite points. Deterministic whatever the threads (each
 // point from the previous positions, neighbours in the tree's fixed order).
-// Cost per iteration: one k-d tree and one radius query per point, O(n k)
-// for k neighbours per ball; an iteration that moves nothing ends it.
+// Complexity per iteration: one k-d tree (MortonPointIndex) and one radius
+// query per point, O(n k) for k neighbours per ball; an iteration that moves
+// nothing ends it.
 #pragma once
 
 #include <cstddef>
@@ -50,19 +51,20 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "methods/options.hpp"
+#include "methods/stage.hpp"
 
 namespace tb {
 
-class StageCatalogue;
-
 struct MieOptions {
-  int iterations = 6;               // IterationTimes, [1, 100] (lettuce-kinect 2.4.1)
-  double radius = 0.01;             // m, neighbourhood, (0, 1] (ours)
-  double min_separation = 0.001;    // m, layers closer are one layer, [0, 1] (ours)
-  double max_separation = 0.008;    // m, layers farther apart are two leaves, > min_separation (ours)
-  double bimodality = 5.0;          // Ashman's D needed, [0, 100] (ours)
-  double min_layer_fraction = 0.2;  // of the neighbours in each layer, (0, 0.5] (ours)
-  int min_neighbours = 10;          // fewer: the point is not tested, [4, 1e6] (ours)
+  int iterations = 6;               // IterationTimes (lettuce-kinect 2.4.1)
+  double radius = 0.01;             // m, neighbourhood
+  double min_separation = 0.001;    // m, layers closer are one layer
+  double max_separation = 0.008;    // m, layers farther apart are two leaves; > min_separation
+  double bimodality = 5.0;          // Ashman's D needed
+  double min_layer_fraction = 0.2;  // of the neighbours in each layer
+  int min_neighbours = 10;          // fewer: the point is not tested
+  [[nodiscard]] static const OptionTable<MieOptions>& table();
 };
 
 struct MieResult {
@@ -73,11 +75,12 @@ struct MieResult {
   double max_shift = 0.0;            // m, largest total displacement of a point
 };
 
-// Throws tb::Error naming filter.mie on options out of range, an empty cloud
+// Throws tb::Error naming the value on options out of range, an empty cloud
 // or non-finite points.
 [[nodiscard]] MieResult mie_collapse(std::span<const Vec3> points, const MieOptions& options = {});
 
-// The stage: the cloud's points move (attributes stay with them); no part.
-void register_filter_mie(StageCatalogue& registry);
+// The catalogue entry (methods/stage/catalogue.cpp): the cloud's points move
+// (attributes stay with them); no part.
+[[nodiscard]] Stage filter_mie_stage();
 
 }  // namespace tb

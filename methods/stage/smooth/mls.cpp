@@ -9,33 +9,13 @@
 
 #include "core/error.hpp"
 #include "core/sample.hpp"
-#include "methods/stage.hpp"
-#include "methods/stage/filter/voxel.hpp"
+#include "methods/stage/common/cloud_checks.hpp"
+#include "methods/stage/common/morton_point_index.hpp"
 
 namespace tb {
 namespace {
 
 constexpr const char* kId = "smooth.mls";
-
-void check(const MlsOptions& o) {
-  if (!(o.radius > 0.0 && o.radius <= 1.0)) fail(fmt::format("{}: radius must lie in (0, 1] m, got {}", kId, o.radius));
-  if (o.order < 1 || o.order > 2) fail(fmt::format("{}: order must be 1 or 2, got {}", kId, o.order));
-}
-
-const OptionBinder<MlsOptions>& binder() {
-  static const OptionBinder<MlsOptions> b = [] {
-    OptionBinder<MlsOptions> o;
-    o.option("radius", &MlsOptions::radius, 1e-9, 1.0, "m", "search radius r; Gaussian weight exp(-d^2 / r^2)",
-             "lettuce-kinect 2.4.1 (MlsRadius 0.01 m); corn-tof 3.4 uses 0.05 m");
-    o.option("order", &MlsOptions::order, 1, 2, "", "polynomial order: 1 = local plane, 2 = quadratic height field",
-             "corn-tof 2.3.4 ('polynomial estimation'); PCL's default order 2");
-    o.option("weighted_plane", &MlsOptions::weighted_plane, 0, 1, "",
-             "weight the local plane's PCA by the Gaussian too (PCL does not)", "ours");
-    o.option("normals", &MlsOptions::normals, 0, 1, "", "write the MLS surface normals into the cloud", "ours");
-    return o;
-  }();
-  return b;
-}
 
 struct Projected {
   Vec3 point = Vec3::Zero();
@@ -44,7 +24,7 @@ struct Projected {
 };
 
 // Steps 3-5 of the header for one query, its neighbours' positions given.
-Projected project(const Vec3& q, std::span<const Vec3> pts, const std::vector<std::pair<std::uint32_t, double>>& nb,
+Projected project(const Vec3& q, std::span<const Vec3> pts, const std::vector<Neighbour>& nb,
                   const MlsOptions& o, double inv_h2) {
   const std::size_t count = nb.size();
   // Centroid and covariance about q (for conditioning), optionally weighted.
@@ -115,16 +95,32 @@ Projected project(const Vec3& q, std::span<const Vec3> pts, const std::vector<st
 
 }  // namespace
 
+const OptionTable<MlsOptions>& MlsOptions::table() {
+  using O = MlsOptions;
+  static const auto t =
+      OptionTable<O>()
+          .option("radius", &O::radius, Range::open_closed(0, 1), "m",
+                  "search radius r; Gaussian weight exp(-d^2 / r^2)",
+                  "lettuce-kinect 2.4.1 (MlsRadius 0.01 m); corn-tof 3.4 uses 0.05 m")
+          .option("order", &O::order, Range::closed(1, 2), "",
+                  "polynomial order: 1 = local plane, 2 = quadratic height field",
+                  "corn-tof 2.3.4 ('polynomial estimation'); PCL's default order 2")
+          .flag("weighted_plane", &O::weighted_plane, "weight the local plane's PCA by the Gaussian too (PCL does not)",
+                "ours")
+          .flag("normals", &O::normals, "write the MLS surface normals into the cloud", "ours");
+  return t;
+}
+
 MlsResult mls_smooth(const PointCloud& cloud, const MlsOptions& o) {
-  check(o);
+  MlsOptions::table().check(o);
   check_cloud(cloud, kId);
   const std::size_t n = cloud.size();
-  const stage_internal::SpatialIndex index(cloud.points);
+  const MortonPointIndex index(cloud.points, 16);
   const double r2 = o.radius * o.radius, inv_h2 = 1.0 / r2;
   std::vector<Projected> proj(n);
   std::vector<char> enough(n, 0);
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
-    std::vector<std::pair<std::uint32_t, double>> nb;
+    std::vector<Neighbour> nb;
     for (std::size_t p = range.begin(); p != range.end(); ++p) {
       const Vec3& q = index.sorted()[p];
       index.within(q, r2, nb);
@@ -156,29 +152,26 @@ MlsResult mls_smooth(const PointCloud& cloud, const MlsOptions& o) {
   return r;
 }
 
-void register_smooth_mls(StageCatalogue& registry) {
-  Stage s;
-  s.id = kId;
-  s.citation = {"lettuce-kinect", "2.4.1 (MlsRadius 0.01 m); corn-tof 2.3.4, 3.4 (r = 0.05 m); eggplant-lw 2.1"};
-  s.summary = "moving least squares (PCL's model: order 2, SIMPLE projection, Gaussian h = r); points with < 3 "
-              "neighbours to part mls_dropped";
-  s.options = binder().specs();
-  s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
-    const MlsOptions o = binder().apply(kId, call.settings);
-    MlsResult r = mls_smooth(sample.cloud, o);
-    sample.parts[kPartMlsDropped] = sample.cloud.subset(r.dropped);
-    sample.cloud = std::move(r.cloud);
-    report.values["kept_points"] = static_cast<double>(r.kept.size());
-    report.values["removed_points"] = static_cast<double>(r.dropped.size());
-    report.values["plane_only_points"] = static_cast<double>(r.plane_only);
-    report.values["mean_shift"] = r.mean_shift;
-    report.values["max_shift"] = r.max_shift;
-    report.notes.push_back(fmt::format("{}: r = {} m: {} points smoothed ({} on the plane only), {} dropped "
-                                       "(< 3 in the ball); mean shift {:.3g} m, max {:.3g} m",
-                                       kId, o.radius, r.kept.size(), r.plane_only, r.dropped.size(), r.mean_shift,
-                                       r.max_shift));
-  };
-  registry.add(std::move(s));
+Stage smooth_mls_stage() {
+  return make_stage<MlsOptions>(
+      {.id = kId,
+       .citation = {"lettuce-kinect", "2.4.1 (MlsRadius 0.01 m); corn-tof 2.3.4, 3.4 (r = 0.05 m); eggplant-lw 2.1"},
+       .summary = "moving least squares (PCL's model: order 2, SIMPLE projection, Gaussian h = r); points with < 3 "
+                  "neighbours to part mls_dropped"},
+      [](Sample& sample, const MlsOptions& o, StageReport& report) {
+        MlsResult r = mls_smooth(sample.cloud, o);
+        sample.parts[kPartMlsDropped] = sample.cloud.subset(r.dropped);
+        sample.cloud = std::move(r.cloud);
+        report.values["kept_points"] = static_cast<double>(r.kept.size());
+        report.values["removed_points"] = static_cast<double>(r.dropped.size());
+        report.values["plane_only_points"] = static_cast<double>(r.plane_only);
+        report.values["mean_shift"] = r.mean_shift;
+        report.values["max_shift"] = r.max_shift;
+        report.notes.push_back(fmt::format("{}: r = {} m: {} points smoothed ({} on the plane only), {} dropped "
+                                           "(< 3 in the ball); mean shift {:.3g} m, max {:.3g} m",
+                                           kId, o.radius, r.kept.size(), r.plane_only, r.dropped.size(),
+                                           r.mean_shift, r.max_shift));
+      });
 }
 
 }  // namespace tb

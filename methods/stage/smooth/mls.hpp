@@ -28,7 +28,7 @@
 // (normals = 1, default; oriented like the input normal where the cloud has
 // normals, else towards +z; PCL's sign is arbitrary) or stay as they were.
 //
-// Ours: a nanoflann radius search over a Morton-ordered copy and a TBB
+// Ours: a radius search over a Morton-ordered copy (MortonPointIndex) and a TBB
 // parallel loop; each point's sums run over its neighbours in the k-d tree's
 // fixed traversal order, so the result is the same bit for bit whatever the
 // thread count. The output keeps the input order (PCL's OpenMP variant does
@@ -37,27 +37,28 @@
 // distances, not bits. Default radius: lettuce-kinect's 0.01 m; corn-tof's
 // pipeline sets 0.05.
 //
-// Cost: one radius query per point and two passes over its neighbours,
-// O(n k) for k neighbours per radius ball: a 100k-point leaf at r = 10 mm has
-// about 5500 per ball (tests/bench/stage_filters_bench.cpp).
+// Complexity: one radius query per point and two passes over its
+// neighbours, O(n k) for k neighbours per radius ball (a 100k-point leaf at
+// r = 10 mm has about 5500 per ball).
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "methods/options.hpp"
+#include "methods/stage.hpp"
 
 namespace tb {
-
-class StageCatalogue;
 
 inline constexpr const char* kPartMlsDropped = "mls_dropped";
 
 struct MlsOptions {
-  double radius = 0.01;        // m, search radius r (and h = r), (0, 1] (lettuce-kinect 2.4.1; corn-tof 3.4: 0.05)
-  int order = 2;               // polynomial order, 1 (plane) or 2 (PCL's default 2; corn-tof 2.3.4 "polynomial")
-  bool weighted_plane = false; // Gaussian-weighted plane PCA instead of PCL's unweighted one (ours)
-  bool normals = true;         // write the MLS normals into the cloud (ours)
+  double radius = 0.01;         // m, search radius r (and h = r)
+  int order = 2;                // polynomial order, 1 (plane) or 2
+  bool weighted_plane = false;  // Gaussian-weighted plane PCA instead of PCL's unweighted one
+  bool normals = true;          // write the MLS normals into the cloud
+  [[nodiscard]] static const OptionTable<MlsOptions>& table();
 };
 
 struct MlsResult {
@@ -69,10 +70,12 @@ struct MlsResult {
   double max_shift = 0.0;              // m
 };
 
-// Throws tb::Error naming smooth.mls on options out of range, an empty
-// cloud or non-finite points.
+// Throws tb::Error naming the value on options out of range, an empty cloud
+// or non-finite points.
 [[nodiscard]] MlsResult mls_smooth(const PointCloud& cloud, const MlsOptions& options = {});
 
-void register_smooth_mls(StageCatalogue& registry);
+// The catalogue entry (methods/stage/catalogue.cpp): the smoothed points
+// become the cloud, the dropped ones go to parts["mls_dropped"].
+[[nodiscard]] Stage smooth_mls_stage();
 
 }  // namespace tb

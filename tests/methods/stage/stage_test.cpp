@@ -1,11 +1,17 @@
-// The stage registry: duplicates and incomplete stages refused, unknown ids
-// answered with the known ones, settings validated before a stage runs, and
-// a stage's parts and report reach the caller.
+// The stage interface and catalogue: duplicates and incomplete stages
+// refused, unknown ids answered with the known ones, settings validated
+// before a stage runs, a stage's parts and report reach the caller; every
+// built-in stage cited, with its options declared, and living where its id
+// says (methods/stage/fam/name.{hpp,cpp}, tested in
+// tests/methods/stage/fam/name_test.cpp).
 #include <gtest/gtest.h>
+
+#include <filesystem>
 
 #include "core/error.hpp"
 #include "methods/stage.hpp"
 #include "support/errors.hpp"
+#include "support/paths.hpp"
 
 using namespace tb;
 using tb::test::message_of;
@@ -14,29 +20,23 @@ namespace {
 
 struct KeepAboveOptions {
   double z = 0.0;  // m
+  [[nodiscard]] static const OptionTable<KeepAboveOptions>& table() {
+    static const auto t = OptionTable<KeepAboveOptions>().option(
+        "z", &KeepAboveOptions::z, Range::closed(-10, 10), "m", "height below which points go", "test");
+    return t;
+  }
 };
 
 // Keeps the points above z, reports how many it removed.
 Stage keep_above(const std::string& id) {
-  static const OptionBinder<KeepAboveOptions> binder = [] {
-    OptionBinder<KeepAboveOptions> b;
-    b.option("z", &KeepAboveOptions::z, -10.0, 10.0, "m", "height below which points go", "test");
-    return b;
-  }();
-  Stage s;
-  s.id = id;
-  s.citation = {"test", "none"};
-  s.summary = "keeps points above z";
-  s.options = binder.specs();
-  s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
-    const auto o = binder.apply("filter.keep_above", call.settings);
-    PointCloud kept;
-    for (const auto& p : sample.cloud.points)
-      if (p.z() > o.z) kept.points.push_back(p);
-    report.values["removed"] = static_cast<double>(sample.cloud.size() - kept.size());
-    sample.cloud = std::move(kept);
-  };
-  return s;
+  return make_stage<KeepAboveOptions>({.id = id, .citation = {"test", "none"}, .summary = "keeps points above z"},
+                                      [](Sample& sample, const KeepAboveOptions& o, StageReport& report) {
+                                        PointCloud kept;
+                                        for (const auto& p : sample.cloud.points)
+                                          if (p.z() > o.z) kept.points.push_back(p);
+                                        report.values["removed"] = static_cast<double>(sample.cloud.size() - kept.size());
+                                        sample.cloud = std::move(kept);
+                                      });
 }
 
 }  // namespace
@@ -81,4 +81,37 @@ TEST(Stages, BuiltinStagesAreCited) {
     const auto family = s->id.substr(0, dot);
     EXPECT_TRUE(family == "filter" || family == "seg" || family == "reg" || family == "smooth") << s->id;
   }
+}
+
+// Ids are paths: stage fam.name in methods/stage/fam/name.{hpp,cpp}, its
+// tests in tests/methods/stage/fam/name_test.cpp.
+TEST(Stages, EveryStageHasItsFilesAndItsTest) {
+  const std::filesystem::path root = tb::test::source_dir();
+  for (const auto* s : builtin_stages().all()) {
+    const auto dot = s->id.find('.');
+    ASSERT_NE(dot, std::string::npos) << s->id;
+    const std::string rel = s->id.substr(0, dot) + "/" + s->id.substr(dot + 1);
+    for (const auto& file : {root / "methods" / "stage" / (rel + ".hpp"), root / "methods" / "stage" / (rel + ".cpp"),
+                             root / "tests" / "methods" / "stage" / (rel + "_test.cpp")})
+      EXPECT_TRUE(std::filesystem::is_regular_file(file)) << s->id << ": no " << file.string();
+  }
+}
+
+TEST(StageFilters, EveryStageIsRegisteredWithCitationAndOptions) {
+  for (const char* id : {"filter.box", "filter.colour", "filter.statistical_outlier", "filter.radius_outlier",
+                         "filter.voxel", "smooth.mls", "filter.mie"}) {
+    const Stage* s = builtin_stages().find(id);
+    ASSERT_NE(s, nullptr) << id;
+    EXPECT_FALSE(s->citation.section.empty()) << id;
+    EXPECT_FALSE(s->options.empty()) << id;
+    for (const auto& o : s->options) {
+      EXPECT_TRUE(o.range.contains(o.default_value)) << id << "." << o.key;
+      EXPECT_FALSE(o.source.empty()) << id << "." << o.key;
+    }
+  }
+  const auto& sor = builtin_stages().get("filter.statistical_outlier").options;
+  EXPECT_EQ(sor.at(0).key, "k");
+  EXPECT_EQ(sor.at(0).default_value, 10.0);  // corn-tof 3.1, per view
+  EXPECT_EQ(sor.at(1).default_value, 10.0);
+  EXPECT_DOUBLE_EQ(builtin_stages().get("filter.voxel").options.at(0).default_value, 0.0078);
 }

@@ -281,15 +281,15 @@ TEST(StageHsi, ErrorsNameTheStageAndTheValue) {
   PointCloud c;
   c.points = {Vec3(0, 0, 0)};
   EXPECT_EQ(message_of([&] { (void)hsi_plant_split(c); }),
-            "filter.hsi_plant: the cloud has no colours (1 points); the HSI models need RGB");
+            "the cloud has no colours (1 points); the HSI models need RGB");
   c.colors = {Rgb{1, 2, 3}};
   HsiPlantOptions o;
   o.smooth_radius = -1;
   EXPECT_EQ(message_of([&] { (void)hsi_plant_split(c, o); }),
-            "filter.hsi_plant: smooth_radius must lie in [0, 0.1] m, got -1");
+            "option smooth_radius = -1 is outside its valid range [0, 0.1]");
   o = {};
   o.plant_min_intensity = 2;
-  EXPECT_NE(message_of([&] { (void)hsi_plant_split(c, o); }).find("plant_min_intensity 2"), std::string::npos);
+  EXPECT_NE(message_of([&] { (void)hsi_plant_split(c, o); }).find("option plant_min_intensity = 2 "), std::string::npos);
 }
 
 // Table 1's indices on synthetic scans, plant model and non-plant model, by

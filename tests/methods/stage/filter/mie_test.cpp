@@ -158,6 +158,6 @@ TEST(StageMie, StageMovesPointsKeepsAttributesAndRefusesBadOptions) {
   MieOptions o;
   o.max_separation = 0.0005;
   EXPECT_EQ(message_of([&] { (void)mie_collapse(s.cloud.points, o); }),
-            "filter.mie: max_separation must lie in (min_separation = 0.001, 1] m, got 0.0005");
+            "max_separation must lie in (min_separation = 0.001, 1] m, got 0.0005");
   EXPECT_EQ(message_of([&] { (void)mie_collapse({}); }), "filter.mie: the cloud is empty");
 }

@@ -229,6 +229,6 @@ TEST(StageMls, StageKeepsLabelsSetsNormalsAndReportsDropped) {
   }
   EXPECT_GT(report.values.at("mean_shift"), 0.0);
   EXPECT_LT(report.values.at("max_shift"), 0.003);
-  EXPECT_EQ(message_of([&] { (void)mls_smooth(s.cloud, {0.0}); }), "smooth.mls: radius must lie in (0, 1] m, got 0");
+  EXPECT_EQ(message_of([&] { (void)mls_smooth(s.cloud, {0.0}); }), "option radius = 0 is outside its valid range (0, 1]");
   EXPECT_EQ(message_of([&] { (void)mls_smooth(PointCloud{}); }), "smooth.mls: the cloud is empty");
 }
