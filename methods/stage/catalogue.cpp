@@ -1,6 +1,6 @@
 // Every built-in stage, one line each. A stage `fam.name` lives in
 // methods/stage/fam/name.{hpp,cpp} and is tested in
-// tests/methods/stage/fam/name_test.cpp (tests/methods/catalogue_test.cpp
+// tests/methods/stage/fam/name_test.cpp (tests/methods/stage/stage_test.cpp
 // checks both). Listed explicitly: no self-registration through global
 // constructors, which linkers drop from static libraries.
 #include "methods/stage.hpp"
@@ -11,15 +11,18 @@
 #include "methods/stage/filter/radius_outlier.hpp"
 #include "methods/stage/filter/statistical_outlier.hpp"
 #include "methods/stage/filter/voxel.hpp"
+#include "methods/stage/seg/corn_leaf_cut.hpp"
+#include "methods/stage/seg/overlap_curvature.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
+#include "methods/stage/seg/region_growing.hpp"
+#include "methods/stage/seg/stem_don.hpp"
+#include "methods/stage/seg/stem_ellipse.hpp"
 #include "methods/stage/smooth/mls.hpp"
 
 namespace tb {
 
 // Transitional (issue 12): families not yet converted register from their own files.
-void register_seg_pot_cone(StageCatalogue& catalogue);
 void register_registration_stages(StageCatalogue& catalogue);
-void register_mvs_stages(StageCatalogue& catalogue);
-void register_corn_stages(StageCatalogue& catalogue);
 
 const StageCatalogue& builtin_stages() {
   static const StageCatalogue catalogue = [] {
@@ -31,11 +34,14 @@ const StageCatalogue& builtin_stages() {
     c.add(filter_radius_outlier_stage());
     c.add(filter_statistical_outlier_stage());
     c.add(filter_voxel_stage());
-    c.add(smooth_mls_stage());
-    register_seg_pot_cone(c);
     register_registration_stages(c);
-    register_mvs_stages(c);
-    register_corn_stages(c);
+    c.add(seg_corn_leaf_cut_stage());
+    c.add(seg_overlap_curvature_stage());
+    c.add(seg_pot_cone_stage());
+    c.add(seg_region_growing_stage());
+    c.add(seg_stem_don_stage());
+    c.add(seg_stem_ellipse_stage());
+    c.add(smooth_mls_stage());
     return c;
   }();
   return catalogue;

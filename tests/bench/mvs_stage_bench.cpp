@@ -30,6 +30,7 @@
 
 #include "core/random.hpp"
 #include "methods/common/graph.hpp"
+#include "methods/stage/seg/overlap_curvature.hpp"
 #include "methods/stage/seg/region_growing.hpp"
 #include "methods/stage/seg/stem_don.hpp"
 

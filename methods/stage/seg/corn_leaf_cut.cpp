@@ -10,29 +10,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.hpp"
-#include "methods/stage.hpp"
+#include "core/sample.hpp"
 #include "methods/stem/corn_raster.hpp"
 
 namespace tb {
 namespace {
 
 constexpr const char* kId = "seg.corn_leaf_cut";
-
-void check(const CornLeafCutOptions& o) {
-  if (!(o.pixel >= 1e-6 && o.pixel <= 0.1)) fail(fmt::format("{}: pixel must lie in [1e-6, 0.1] m, got {}", kId, o.pixel));
-  if (o.closing_radius < 0 || o.closing_radius > 1000)
-    fail(fmt::format("{}: closing_radius must lie in [0, 1000] px, got {}", kId, o.closing_radius));
-  if (o.opening_radius < 0 || o.opening_radius > 1000)
-    fail(fmt::format("{}: opening_radius must lie in [0, 1000] px, got {}", kId, o.opening_radius));
-  if (o.min_component < 1) fail(fmt::format("{}: min_component must be >= 1 px, got {}", kId, o.min_component));
-  if (o.min_defect_depth < 0) fail(fmt::format("{}: min_defect_depth must be >= 0 px, got {}", kId, o.min_defect_depth));
-  if (o.cut_thickness < 1 || o.cut_thickness > 100)
-    fail(fmt::format("{}: cut_thickness must lie in [1, 100] px, got {}", kId, o.cut_thickness));
-  if (!(o.stem_margin >= 0.0 && o.stem_margin <= 100.0))
-    fail(fmt::format("{}: stem_margin must lie in [0, 100], got {}", kId, o.stem_margin));
-  if (!(o.assign_distance >= 0.0 && o.assign_distance <= 10.0))
-    fail(fmt::format("{}: assign_distance must lie in [0, 10] m, got {}", kId, o.assign_distance));
-}
 
 // The horizontal direction of widest extent, in 1-degree steps (2.3).
 Vec3 widest_direction(std::span<const Vec3> plant) {
@@ -148,7 +132,7 @@ std::size_t corn_leaf_second_pass(std::span<const Vec3> plant, std::vector<std::
 }
 
 CornLeafCut corn_leaf_cut(std::span<const Vec3> plant, const CornLeafCutOptions& o, const SliceEllipseOptions& so) {
-  check(o);
+  CornLeafCutOptions::table().check(o);
   CornLeafCut out;
   out.stem_model = stem_slice_ellipse(plant, so);  // 2.2
   const SliceEllipseStem& sm = out.stem_model;
@@ -288,75 +272,70 @@ CornLeafCut corn_leaf_cut(std::span<const Vec3> plant, const CornLeafCutOptions&
   return out;
 }
 
-namespace {
-
-const OptionBinder<CornLeafCutOptions>& binder() {
-  static const OptionBinder<CornLeafCutOptions> b = [] {
-    OptionBinder<CornLeafCutOptions> o;
+const OptionTable<CornLeafCutOptions>& CornLeafCutOptions::table() {
+  using O = CornLeafCutOptions;
+  static const auto t = [] {
     const std::string paper = "corn-tof 3.3";
-    o.option("pixel", &CornLeafCutOptions::pixel, 1e-6, 0.1, "m", "t_q: pixel size of the side view", paper);
-    o.option("closing_radius", &CornLeafCutOptions::closing_radius, 0, 1000, "px", "d2: radius of the closing disk",
-             paper);
-    o.option("opening_radius", &CornLeafCutOptions::opening_radius, 0, 1000, "px", "d3: radius of the opening disk",
-             paper);
-    o.option("min_component", &CornLeafCutOptions::min_component, 1, 1e9, "px",
-             "smaller components and cut pieces are noise", "ours: the t_c of corn-tof 2.2.3");
-    o.option("min_defect_depth", &CornLeafCutOptions::min_defect_depth, 0, 1e6, "px",
-             "shallower convexity defects are not concavities", "ours: the closing radius");
-    o.option("cut_thickness", &CornLeafCutOptions::cut_thickness, 1, 100, "px", "width of the black cut lines",
-             "ours: one pixel leaks across 8-connected diagonals");
-    o.option("stem_margin", &CornLeafCutOptions::stem_margin, 0.0, 100.0, "",
-             "stem points: inside e3 scaled by this about the centre line", "ours");
-    o.option("assign_distance", &CornLeafCutOptions::assign_distance, 0.0, 10.0, "m",
-             "points off every leaf pixel join the nearest within this", "ours");
-    o.option("second_pass", &CornLeafCutOptions::second_pass, 0, 1, "",
-             "Alg. 3: move points between the two top-most leaves at concavities of their y-z projections",
-             "corn-tof 2.3.3, Alg. 3");
-    o.option("max_image_pixels", &CornLeafCutOptions::max_image_pixels, 1e4, 1e10, "px", "largest side-view raster",
-             "ours: a guard against a wrong unit");
-    return o;
+    return OptionTable<O>()
+        .option("pixel", &O::pixel, Range::closed(1e-6, 0.1), "m", "t_q: pixel size of the side view", paper)
+        .option("closing_radius", &O::closing_radius, Range::closed(0, 1000), "px", "d2: radius of the closing disk",
+                paper)
+        .option("opening_radius", &O::opening_radius, Range::closed(0, 1000), "px", "d3: radius of the opening disk",
+                paper)
+        .option("min_component", &O::min_component, Range::closed(1, 1e9), "px",
+                "smaller components and cut pieces are noise", "ours: the t_c of corn-tof 2.2.3")
+        .option("min_defect_depth", &O::min_defect_depth, Range::closed(0, 1e6), "px",
+                "shallower convexity defects are not concavities", "ours: the closing radius")
+        .option("cut_thickness", &O::cut_thickness, Range::closed(1, 100), "px", "width of the black cut lines",
+                "ours: one pixel leaks across 8-connected diagonals")
+        .option("stem_margin", &O::stem_margin, Range::closed(0, 100), "",
+                "stem points: inside e3 scaled by this about the centre line", "ours")
+        .option("assign_distance", &O::assign_distance, Range::closed(0, 10), "m",
+                "points off every leaf pixel join the nearest within this", "ours")
+        .flag("second_pass", &O::second_pass,
+              "Alg. 3: move points between the two top-most leaves at concavities of their y-z projections",
+              "corn-tof 2.3.3, Alg. 3")
+        .option("max_image_pixels", &O::max_image_pixels, Range::closed(1e4, 1e10), "px", "largest side-view raster",
+                "ours: a guard against a wrong unit");
   }();
-  return b;
+  return t;
 }
 
-}  // namespace
-
-void register_seg_corn_leaf_cut(StageCatalogue& registry) {
-  Stage s;
-  s.id = kId;
-  s.citation = {"corn-tof", "2.3-2.3.3, Alg. 2-3, 3.3"};
-  s.summary = "stem by slice ellipses; side view without the stem box, closed and opened; the top clump cut at "
-              "upward concavities toward the stem top; the two top leaves mended in the y-z view (parts leaf_001.., stem)";
-  s.options = binder().specs();
-  s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
-    const CornLeafCutOptions o = binder().apply(kId, call.settings);
-    if ((sample.frame.up - Vec3::UnitZ()).norm() > 1e-9)
-      fail(fmt::format("{}: needs z up; the sample's up is ({}, {}, {})", kId, sample.frame.up.x(), sample.frame.up.y(),
-                       sample.frame.up.z()));
-    if (sample.cloud.size() < 5) fail(fmt::format("{}: need at least 5 plant points, got {}", kId, sample.cloud.size()));
-    const CornLeafCut cut = corn_leaf_cut(sample.cloud.points, o);
-    clear_leaf_parts(sample);
-    sample.parts[kPartStem] = sample.cloud.subset(cut.stem);
-    PointCloud centre_line;
-    centre_line.points = cut.stem_model.centres;
-    sample.parts[kPartStemAxis] = std::move(centre_line);
-    for (std::size_t k = 0; k < cut.leaves.size(); ++k)
-      sample.parts[leaf_part_name(static_cast<int>(k) + 1)] = sample.cloud.subset(cut.leaves[k]);
-    auto& v = report.values;
-    v["leaves"] = static_cast<double>(cut.leaves.size());
-    v["stem_points"] = static_cast<double>(cut.stem.size());
-    v["unassigned_points"] = static_cast<double>(cut.unassigned);
-    v["components"] = static_cast<double>(cut.components);
-    v["concavities"] = static_cast<double>(cut.concavities);
-    v["cuts"] = static_cast<double>(cut.cuts);
-    v["second_pass_moved_points"] = static_cast<double>(cut.moved_points);
-    v["stem_top_z"] = cut.stem_model.top.z();
-    report.notes.push_back(fmt::format("{}: {} leaves ({} components, {} cuts at {} upward concavities, {} points moved "
-                                       "by the second pass), {} stem points, {} unassigned; stem top z = {:.4f} m",
-                                       kId, cut.leaves.size(), cut.components, cut.cuts, cut.concavities,
-                                       cut.moved_points, cut.stem.size(), cut.unassigned, cut.stem_model.top.z()));
-  };
-  registry.add(std::move(s));
+Stage seg_corn_leaf_cut_stage() {
+  return make_stage<CornLeafCutOptions>(
+      {.id = kId,
+       .citation = {"corn-tof", "2.3-2.3.3, Alg. 2-3, 3.3"},
+       .summary = "stem by slice ellipses; side view without the stem box, closed and opened; the top clump cut at "
+                  "upward concavities toward the stem top; the two top leaves mended in the y-z view (parts "
+                  "leaf_001.., stem)"},
+      [](Sample& sample, const CornLeafCutOptions& o, StageReport& report) {
+        if ((sample.frame.up - Vec3::UnitZ()).norm() > 1e-9)
+          fail(fmt::format("needs z up; the sample's up is ({}, {}, {})", sample.frame.up.x(), sample.frame.up.y(),
+                           sample.frame.up.z()));
+        if (sample.cloud.size() < 5) fail(fmt::format("need at least 5 plant points, got {}", sample.cloud.size()));
+        const CornLeafCut cut = corn_leaf_cut(sample.cloud.points, o);
+        clear_leaf_parts(sample);
+        sample.parts[kPartStem] = sample.cloud.subset(cut.stem);
+        PointCloud centre_line;
+        centre_line.points = cut.stem_model.centres;
+        sample.parts[kPartStemAxis] = std::move(centre_line);
+        for (std::size_t k = 0; k < cut.leaves.size(); ++k)
+          sample.parts[leaf_part_name(static_cast<int>(k) + 1)] = sample.cloud.subset(cut.leaves[k]);
+        auto& v = report.values;
+        v["leaves"] = static_cast<double>(cut.leaves.size());
+        v["stem_points"] = static_cast<double>(cut.stem.size());
+        v["unassigned_points"] = static_cast<double>(cut.unassigned);
+        v["components"] = static_cast<double>(cut.components);
+        v["concavities"] = static_cast<double>(cut.concavities);
+        v["cuts"] = static_cast<double>(cut.cuts);
+        v["second_pass_moved_points"] = static_cast<double>(cut.moved_points);
+        v["stem_top_z"] = cut.stem_model.top.z();
+        report.notes.push_back(fmt::format(
+            "{}: {} leaves ({} components, {} cuts at {} upward concavities, {} points moved by the second pass), {} "
+            "stem points, {} unassigned; stem top z = {:.4f} m",
+            kId, cut.leaves.size(), cut.components, cut.cuts, cut.concavities, cut.moved_points, cut.stem.size(),
+            cut.unassigned, cut.stem_model.top.z()));
+      });
 }
 
 }  // namespace tb

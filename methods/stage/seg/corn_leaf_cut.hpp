@@ -60,9 +60,9 @@
 //       piece cut off it (or the component below when nothing was cut).
 //
 // Preconditions: z up; the cloud is the plant (pot and soil removed).
-// Throws tb::Error naming seg.corn_leaf_cut and the value otherwise.
-// Deterministic. Cost: the slice rasters of stem.slice_ellipse plus one
-// raster of the plant's side view at t_q (a 0.4 x 0.5 m plant: 20 Mpx).
+// Throws tb::Error naming the value otherwise. Deterministic. Complexity:
+// the slice rasters of stem.slice_ellipse plus one raster of the plant's
+// side view at t_q (a 0.4 x 0.5 m plant: 20 Mpx).
 #pragma once
 
 #include <cstddef>
@@ -70,23 +70,24 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "methods/options.hpp"
+#include "methods/stage.hpp"
 #include "methods/stem/stem_slice_ellipse.hpp"
 
 namespace tb {
 
-class StageCatalogue;
-
 struct CornLeafCutOptions {
-  double pixel = 0.0001;          // t_q, m, [1e-6, 0.1] (corn-tof 3.3)
-  int closing_radius = 20;        // d2, px, [0, 1000] (corn-tof 3.3)
-  int opening_radius = 20;        // d3, px, [0, 1000] (corn-tof 3.3)
-  int min_component = 250;        // px, [1, 1e9] (ours, the t_c of 2.2.3)
-  int min_defect_depth = 20;      // px, [0, 1e6] (ours)
-  int cut_thickness = 3;          // px, [1, 100] (ours)
-  double stem_margin = 1.5;       // e3 scale for the stem points, [0, 100] (ours)
-  double assign_distance = 0.005; // m, [0, 10] (ours)
-  bool second_pass = true;        // Alg. 3 (corn-tof 2.3.3)
-  double max_image_pixels = 4e8;  // [1e4, 1e10] (ours)
+  double pixel = 0.0001;           // t_q, m
+  int closing_radius = 20;         // d2, px
+  int opening_radius = 20;         // d3, px
+  int min_component = 250;         // px
+  int min_defect_depth = 20;       // px
+  int cut_thickness = 3;           // px
+  double stem_margin = 1.5;        // e3 scale for the stem points
+  double assign_distance = 0.005;  // m
+  bool second_pass = true;         // Alg. 3
+  double max_image_pixels = 4e8;
+  [[nodiscard]] static const OptionTable<CornLeafCutOptions>& table();
 };
 
 struct CornLeafCut {
@@ -111,6 +112,7 @@ struct CornLeafCut {
 std::size_t corn_leaf_second_pass(std::span<const Vec3> plant, std::vector<std::size_t>& a, std::vector<std::size_t>& b,
                                   const Vec3& across, const Vec3& stem_top, const CornLeafCutOptions& options = {});
 
-void register_seg_corn_leaf_cut(StageCatalogue& registry);
+// The catalogue entry (methods/stage/catalogue.cpp).
+[[nodiscard]] Stage seg_corn_leaf_cut_stage();
 
 }  // namespace tb

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
-#include "methods/stage.hpp"
+#include "core/sample.hpp"
 #include "methods/stage/filter/hsi_plant.hpp"
 
 namespace tb {
@@ -16,20 +16,13 @@ constexpr const char* kId = "seg.pot_cone";
 constexpr int kTrimRounds = 5;
 constexpr double kTrimFloor = 0.001;  // m: residuals this small are never outliers (Kinect depth noise)
 
-void check(const PotConeOptions& o) {
-  const auto finite = [](double v) { return std::isfinite(v); };
-  if (!finite(o.z1) || !finite(o.z2) || !(o.z1 < o.z2))
-    fail(fmt::format("{}: z1 must be below z2, got z1 = {} m, z2 = {} m", kId, o.z1, o.z2));
-  if (!(o.dz > 0.0 && o.dz <= 1.0)) fail(fmt::format("{}: dz must lie in (0, 1] m, got {}", kId, o.dz));
-  if (!(o.shrink > 0.0 && o.shrink <= 1.0))
-    fail(fmt::format("{}: shrink (eta) must lie in (0, 1], got {}", kId, o.shrink));
-  if (!(o.soil_z_min <= o.soil_z_max) || !finite(o.soil_z_min) || !finite(o.soil_z_max))
-    fail(fmt::format("{}: soil z interval [{}, {}] m is empty", kId, o.soil_z_min, o.soil_z_max));
-  if (!(o.plant_z_min <= o.plant_z_max) || !finite(o.plant_z_min) || !finite(o.plant_z_max))
-    fail(fmt::format("{}: in-pot plant z interval [{}, {}] m is empty", kId, o.plant_z_min, o.plant_z_max));
-  if (!(o.outlier_trim >= 0.0 && o.outlier_trim <= 100.0))
-    fail(fmt::format("{}: outlier_trim must lie in [0, 100], got {}", kId, o.outlier_trim));
-  if (o.min_circle_points < 3) fail(fmt::format("{}: min_circle_points must be >= 3, got {}", kId, o.min_circle_points));
+// The constraints between the options (each one's range is in the table).
+void check_intervals(const PotConeOptions& o) {
+  if (!(o.z1 < o.z2)) fail(fmt::format("z1 must be below z2, got z1 = {} m, z2 = {} m", o.z1, o.z2));
+  if (!(o.soil_z_min <= o.soil_z_max))
+    fail(fmt::format("soil z interval [{}, {}] m is empty", o.soil_z_min, o.soil_z_max));
+  if (!(o.plant_z_min <= o.plant_z_max))
+    fail(fmt::format("in-pot plant z interval [{}, {}] m is empty", o.plant_z_min, o.plant_z_max));
 }
 
 // Algebraic circle fit (Kasa): least squares of x^2 + y^2 + D x + E y + F,
@@ -95,45 +88,46 @@ double rms_of(std::span<const Vec3> pts, const std::vector<std::size_t>& idx, co
   return std::sqrt(s / static_cast<double>(idx.size()));
 }
 
-const OptionBinder<PotConeOptions>& binder() {
-  static const OptionBinder<PotConeOptions> b = [] {
-    OptionBinder<PotConeOptions> o;
-    const std::string paper = "lettuce-kinect 2.5";
-    o.option("z1", &PotConeOptions::z1, -10.0, 10.0, "m", "height of the lower pot sample C1", paper);
-    o.option("z2", &PotConeOptions::z2, -10.0, 10.0, "m", "height of the upper pot sample C2 (> z1)", paper);
-    o.option("dz", &PotConeOptions::dz, 1e-6, 1.0, "m", "half-height of each pot sample", paper);
-    o.option("shrink", &PotConeOptions::shrink, 1e-6, 1.0, "", "eta: shrinking coefficient of the adjusted cone",
-             paper + ", eq. 4");
-    o.option("soil_z_min", &PotConeOptions::soil_z_min, -10.0, 10.0, "m", "zs1: lowest soil z", paper + ", eq. 6");
-    o.option("soil_z_max", &PotConeOptions::soil_z_max, -10.0, 10.0, "m", "zs2: highest soil z", paper + ", eq. 6");
-    o.option("plant_z_min", &PotConeOptions::plant_z_min, -10.0, 10.0, "m", "zp1: lowest in-pot plant z",
-             paper + ", eq. 7");
-    o.option("plant_z_max", &PotConeOptions::plant_z_max, -10.0, 10.0, "m", "zp2: highest in-pot plant z",
-             paper + ", eq. 7");
-    o.option("outlier_trim", &PotConeOptions::outlier_trim, 0.0, 100.0, "",
-             "circle samples beyond this many robust sds are dropped and the circle refitted; 0 = plain fit",
-             "ours: flying pixels behind the pot's silhouette pull a plain fit out by 5-26 mm on raw synthetic scans");
-    o.option("min_circle_points", &PotConeOptions::min_circle_points, 3, 1e9, "count",
-             "fewest points in C1 or C2", "ours: a circle needs 3; 10 so that stray points do not pass for the pot");
-    return o;
-  }();
-  return b;
-}
-
 }  // namespace
+
+const OptionTable<PotConeOptions>& PotConeOptions::table() {
+  using O = PotConeOptions;
+  static const auto t = [] {
+    const std::string paper = "lettuce-kinect 2.5";
+    return OptionTable<O>()
+        .option("z1", &O::z1, Range::closed(-10, 10), "m", "height of the lower pot sample C1", paper)
+        .option("z2", &O::z2, Range::closed(-10, 10), "m", "height of the upper pot sample C2 (> z1)", paper)
+        .option("dz", &O::dz, Range::open_closed(0, 1), "m", "half-height of each pot sample", paper)
+        .option("shrink", &O::shrink, Range::open_closed(0, 1), "", "eta: shrinking coefficient of the adjusted cone",
+                paper + ", eq. 4")
+        .option("soil_z_min", &O::soil_z_min, Range::closed(-10, 10), "m", "zs1: lowest soil z", paper + ", eq. 6")
+        .option("soil_z_max", &O::soil_z_max, Range::closed(-10, 10), "m", "zs2: highest soil z", paper + ", eq. 6")
+        .option("plant_z_min", &O::plant_z_min, Range::closed(-10, 10), "m", "zp1: lowest in-pot plant z",
+                paper + ", eq. 7")
+        .option("plant_z_max", &O::plant_z_max, Range::closed(-10, 10), "m", "zp2: highest in-pot plant z",
+                paper + ", eq. 7")
+        .option("outlier_trim", &O::outlier_trim, Range::closed(0, 100), "",
+                "circle samples beyond this many robust sds are dropped and the circle refitted; 0 = plain fit",
+                "ours: flying pixels behind the pot's silhouette pull a plain fit out by 5-26 mm on raw synthetic "
+                "scans")
+        .option("min_circle_points", &O::min_circle_points, Range::closed(3, 1e9), "count",
+                "fewest points in C1 or C2", "ours: a circle needs 3; 10 so that stray points do not pass for the pot");
+  }();
+  return t;
+}
 
 HorizontalCircle fit_horizontal_circle(std::span<const Vec3> points, const std::vector<std::size_t>& indices,
                                        double outlier_trim, const char* what) {
-  if (indices.size() < 3) fail(fmt::format("{}: {} holds {} points, a circle needs 3", kId, what, indices.size()));
+  if (indices.size() < 3) fail(fmt::format("{} holds {} points, a circle needs 3", what, indices.size()));
   HorizontalCircle c;
   c.points = indices.size();
   std::vector<std::size_t> kept = indices;
   for (int round = 0;; ++round) {
     if (!algebraic_circle(points, kept, c.centre, c.radius))
-      fail(fmt::format("{}: the {} points of {} are collinear in (x, y): no circle", kId, kept.size(), what));
+      fail(fmt::format("the {} points of {} are collinear in (x, y): no circle", kept.size(), what));
     geometric_circle(points, kept, c.centre, c.radius);
     if (!(c.radius > 0.0) || !std::isfinite(c.radius))
-      fail(fmt::format("{}: the circle fit of {} diverged (radius {} m)", kId, what, c.radius));
+      fail(fmt::format("the circle fit of {} diverged (radius {} m)", what, c.radius));
     if (outlier_trim <= 0.0 || round == kTrimRounds) break;
     std::vector<double> res;
     res.reserve(kept.size());
@@ -147,7 +141,7 @@ HorizontalCircle fit_horizontal_circle(std::span<const Vec3> points, const std::
       if (res[k] <= limit) next.push_back(kept[k]);
     if (next.size() == kept.size()) break;
     if (next.size() < 3)
-      fail(fmt::format("{}: trimming {} left {} of its {} points", kId, what, next.size(), indices.size()));
+      fail(fmt::format("trimming {} left {} of its {} points", what, next.size(), indices.size()));
     kept = std::move(next);
   }
   c.kept = kept.size();
@@ -167,7 +161,8 @@ double PotCone::radius_at(double z) const noexcept { return circle1.radius * (z 
 
 PotCone fit_pot_cone(std::span<const Vec3> non_plant, const PotConeOptions& options, std::vector<std::size_t>* c1_out,
                      std::vector<std::size_t>* c2_out) {
-  check(options);
+  PotConeOptions::table().check(options);
+  check_intervals(options);
   std::vector<std::size_t> c1, c2;
   for (std::size_t i = 0; i < non_plant.size(); ++i) {
     const double z = non_plant[i].z();
@@ -177,9 +172,9 @@ PotCone fit_pot_cone(std::span<const Vec3> non_plant, const PotConeOptions& opti
   const auto min_points = static_cast<std::size_t>(options.min_circle_points);
   for (const auto& [sample, z, name] : {std::tuple{&c1, options.z1, "C1"}, std::tuple{&c2, options.z2, "C2"}})
     if (sample->size() < min_points)
-      fail(fmt::format("{}: {} (non-plant points with z in [{:.4g}, {:.4g}] m) holds {} points, fewer than "
+      fail(fmt::format("{} (non-plant points with z in [{:.4g}, {:.4g}] m) holds {} points, fewer than "
                        "min_circle_points = {}: no pot wall there?",
-                       kId, name, z - options.dz, z + options.dz, sample->size(), min_points));
+                       name, z - options.dz, z + options.dz, sample->size(), min_points));
   PotCone cone;
   cone.shrink = options.shrink;
   cone.circle1 = fit_horizontal_circle(non_plant, c1, options.outlier_trim, "C1");
@@ -193,12 +188,12 @@ PotCone fit_pot_cone(std::span<const Vec3> non_plant, const PotConeOptions& opti
   cone.o2 = Vec3(cone.circle2.centre.x(), cone.circle2.centre.y(), mean_z(c2));
   const double r1 = cone.circle1.radius, r2 = cone.circle2.radius;
   if (!(cone.o2.z() > cone.o1.z()))
-    fail(fmt::format("{}: C2's mean z {:.4g} m is not above C1's {:.4g} m (overlapping samples?)", kId, cone.o2.z(),
+    fail(fmt::format("C2's mean z {:.4g} m is not above C1's {:.4g} m (overlapping samples?)", cone.o2.z(),
                      cone.o1.z()));
   // Equal radii (to rounding) put the apex at infinity: a cylinder.
   if (!(r2 - r1 > 1e-9 * r2))
-    fail(fmt::format("{}: the pot does not widen upward: r1 = {:.4g} m at z = {:.4g} m, r2 = {:.4g} m at z = {:.4g} m",
-                     kId, r1, cone.o1.z(), r2, cone.o2.z()));
+    fail(fmt::format("the pot does not widen upward: r1 = {:.4g} m at z = {:.4g} m, r2 = {:.4g} m at z = {:.4g} m", r1,
+                     cone.o1.z(), r2, cone.o2.z()));
   cone.apex = (cone.o1 - cone.o2) * (r2 / (r2 - r1)) + cone.o2;  // eq. 3
   const double h1 = cone.o1.z() - cone.apex.z();
   cone.datum_radius = options.shrink * r1 / h1;  // eq. 4
@@ -228,45 +223,42 @@ PotSegmentation segment_pot_cone(std::span<const Vec3> non_plant, std::span<cons
   return seg;
 }
 
-void register_seg_pot_cone(StageCatalogue& registry) {
-  Stage s;
-  s.id = kId;
-  s.citation = {"lettuce-kinect", "2.5, eq. 3-7"};
-  s.summary = "pot cone from two circle fits of the non-plant points; soil and in-pot plant inside the shrunk cone "
-              "(parts soil, in_pot_plant, pot)";
-  s.options = binder().specs();
-  s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
-    const PotConeOptions o = binder().apply(kId, call.settings);
-    const auto it = sample.parts.find(kPartNonPlant);
-    if (it == sample.parts.end())
-      fail(fmt::format("{}: the sample has no '{}' part: run filter.hsi_plant first", kId, kPartNonPlant));
-    if ((sample.frame.up - Vec3::UnitZ()).norm() > 1e-9)
-      fail(fmt::format("{}: needs the turntable frame, z up with the pot bottom at z = 0; the sample's up is ({}, {}, "
-                       "{})",
-                       kId, sample.frame.up.x(), sample.frame.up.y(), sample.frame.up.z()));
-    const PointCloud& non_plant = it->second;
-    const PotSegmentation seg = segment_pot_cone(non_plant.points, sample.cloud.points, o);
-    const PotCone& c = seg.cone;
-    sample.parts[kPartSoil] = non_plant.subset(seg.soil);
-    sample.parts[kPartPot] = non_plant.subset(seg.pot_samples);
-    sample.parts[kPartInPotPlant] = sample.cloud.subset(seg.in_pot_plant);
-    auto& v = report.values;
-    v["r1"] = c.circle1.radius, v["r2"] = c.circle2.radius;
-    v["o1_z"] = c.o1.z(), v["o2_z"] = c.o2.z();
-    v["c1_points"] = static_cast<double>(c.circle1.points), v["c1_kept"] = static_cast<double>(c.circle1.kept);
-    v["c2_points"] = static_cast<double>(c.circle2.points), v["c2_kept"] = static_cast<double>(c.circle2.kept);
-    v["c1_rms"] = c.circle1.rms, v["c2_rms"] = c.circle2.rms;
-    v["apex_x"] = c.apex.x(), v["apex_y"] = c.apex.y(), v["apex_z"] = c.apex.z();
-    v["datum_radius"] = c.datum_radius;
-    v["soil_points"] = static_cast<double>(seg.soil.size());
-    v["in_pot_plant_points"] = static_cast<double>(seg.in_pot_plant.size());
-    report.notes.push_back(fmt::format(
-        "{}: r1 = {:.4f} m at z = {:.4f} m ({} of {} points kept), r2 = {:.4f} m at z = {:.4f} m ({} of {}), apex z = "
-        "{:.4f} m; {} soil and {} in-pot plant points",
-        kId, c.circle1.radius, c.o1.z(), c.circle1.kept, c.circle1.points, c.circle2.radius, c.o2.z(),
-        c.circle2.kept, c.circle2.points, c.apex.z(), seg.soil.size(), seg.in_pot_plant.size()));
-  };
-  registry.add(std::move(s));
+Stage seg_pot_cone_stage() {
+  return make_stage<PotConeOptions>(
+      {.id = kId,
+       .citation = {"lettuce-kinect", "2.5, eq. 3-7"},
+       .summary = "pot cone from two circle fits of the non-plant points; soil and in-pot plant inside the shrunk "
+                  "cone (parts soil, in_pot_plant, pot)"},
+      [](Sample& sample, const PotConeOptions& o, StageReport& report) {
+        const auto it = sample.parts.find(kPartNonPlant);
+        if (it == sample.parts.end())
+          fail(fmt::format("the sample has no '{}' part: run filter.hsi_plant first", kPartNonPlant));
+        if ((sample.frame.up - Vec3::UnitZ()).norm() > 1e-9)
+          fail(fmt::format("needs the turntable frame, z up with the pot bottom at z = 0; the sample's up is ({}, {}, "
+                           "{})",
+                           sample.frame.up.x(), sample.frame.up.y(), sample.frame.up.z()));
+        const PointCloud& non_plant = it->second;
+        const PotSegmentation seg = segment_pot_cone(non_plant.points, sample.cloud.points, o);
+        const PotCone& c = seg.cone;
+        sample.parts[kPartSoil] = non_plant.subset(seg.soil);
+        sample.parts[kPartPot] = non_plant.subset(seg.pot_samples);
+        sample.parts[kPartInPotPlant] = sample.cloud.subset(seg.in_pot_plant);
+        auto& v = report.values;
+        v["r1"] = c.circle1.radius, v["r2"] = c.circle2.radius;
+        v["o1_z"] = c.o1.z(), v["o2_z"] = c.o2.z();
+        v["c1_points"] = static_cast<double>(c.circle1.points), v["c1_kept"] = static_cast<double>(c.circle1.kept);
+        v["c2_points"] = static_cast<double>(c.circle2.points), v["c2_kept"] = static_cast<double>(c.circle2.kept);
+        v["c1_rms"] = c.circle1.rms, v["c2_rms"] = c.circle2.rms;
+        v["apex_x"] = c.apex.x(), v["apex_y"] = c.apex.y(), v["apex_z"] = c.apex.z();
+        v["datum_radius"] = c.datum_radius;
+        v["soil_points"] = static_cast<double>(seg.soil.size());
+        v["in_pot_plant_points"] = static_cast<double>(seg.in_pot_plant.size());
+        report.notes.push_back(fmt::format(
+            "{}: r1 = {:.4f} m at z = {:.4f} m ({} of {} points kept), r2 = {:.4f} m at z = {:.4f} m ({} of {}), "
+            "apex z = {:.4f} m; {} soil and {} in-pot plant points",
+            kId, c.circle1.radius, c.o1.z(), c.circle1.kept, c.circle1.points, c.circle2.radius, c.o2.z(),
+            c.circle2.kept, c.circle2.points, c.apex.z(), seg.soil.size(), seg.in_pot_plant.size()));
+      });
 }
 
 }  // namespace tb

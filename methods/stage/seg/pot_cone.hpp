@@ -43,7 +43,7 @@
 //       depend on it and it is not an option.
 //
 // Preconditions: z up with the pot bottom at z = 0; the pot widens upward
-// (r2 > r1). Throws tb::Error naming seg.pot_cone and the value otherwise.
+// (r2 > r1). Throws tb::Error naming the value otherwise.
 // Deterministic. Complexity O(n) in the points.
 #pragma once
 
@@ -53,10 +53,10 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "methods/options.hpp"
+#include "methods/stage.hpp"
 
 namespace tb {
-
-class StageCatalogue;
 
 // The parts seg.pot_cone sets (it reads "non_plant" and the sample's cloud
 // as the plant, and leaves the cloud as it is).
@@ -65,16 +65,17 @@ inline constexpr const char* kPartInPotPlant = "in_pot_plant";    // eq. 7, from
 inline constexpr const char* kPartPot = "pot";                    // C1 and C2: the pot wall samples the cone was fitted to
 
 struct PotConeOptions {
-  double z1 = 0.035;          // m, height of the lower sample C1, (-inf, inf) (lettuce-kinect 2.5)
-  double z2 = 0.095;          // m, height of the upper sample C2, > z1 (lettuce-kinect 2.5)
-  double dz = 0.006;          // m, half-height of each sample, (0, 1] (lettuce-kinect 2.5)
-  double shrink = 0.9;        // eta, shrinking coefficient of the adjusted cone, (0, 1] (lettuce-kinect 2.5, eq. 4)
-  double soil_z_min = 0.11;   // m, zs1 (lettuce-kinect 2.5, eq. 6)
-  double soil_z_max = 0.168;  // m, zs2 >= zs1 (lettuce-kinect 2.5, eq. 6)
-  double plant_z_min = 0.12;  // m, zp1 (lettuce-kinect 2.5, eq. 7)
-  double plant_z_max = 1.0;   // m, zp2 >= zp1 (lettuce-kinect 2.5, eq. 7)
-  double outlier_trim = 3.0;  // robust sds beyond which circle samples are dropped and refitted, [0, 100]; 0 = plain fit (ours)
-  int min_circle_points = 10; // fewest points in C1 or C2, [3, 1e9] (ours)
+  double z1 = 0.035;           // m, height of the lower sample C1
+  double z2 = 0.095;           // m, height of the upper sample C2; > z1
+  double dz = 0.006;           // m, half-height of each sample
+  double shrink = 0.9;         // eta, shrinking coefficient of the adjusted cone (eq. 4)
+  double soil_z_min = 0.11;    // m, zs1 (eq. 6)
+  double soil_z_max = 0.168;   // m, zs2 >= zs1 (eq. 6)
+  double plant_z_min = 0.12;   // m, zp1 (eq. 7)
+  double plant_z_max = 1.0;    // m, zp2 >= zp1 (eq. 7)
+  double outlier_trim = 3.0;   // robust sds beyond which circle samples are dropped and refitted; 0 = plain fit
+  int min_circle_points = 10;  // fewest points in C1 or C2
+  [[nodiscard]] static const OptionTable<PotConeOptions>& table();
 };
 
 // A least-squares circle in the horizontal plane.
@@ -120,12 +121,13 @@ struct PotSegmentation {
 // The least-squares circle through the (x, y) of points[indices] (geometric,
 // from the algebraic fit; see above), optionally trimmed. `what` names the
 // sample in error messages.
-// The stage (see the parts above). Needs the part "non_plant" (run
-// filter.hsi_plant first) and z up (the turntable frame).
-void register_seg_pot_cone(StageCatalogue& registry);
-
 [[nodiscard]] HorizontalCircle fit_horizontal_circle(std::span<const Vec3> points,
                                                      const std::vector<std::size_t>& indices, double outlier_trim,
                                                      const char* what);
+
+// The catalogue entry (methods/stage/catalogue.cpp; see the parts above).
+// Needs the part "non_plant" (run filter.hsi_plant first) and z up (the
+// turntable frame).
+[[nodiscard]] Stage seg_pot_cone_stage();
 
 }  // namespace tb

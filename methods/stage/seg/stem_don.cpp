@@ -1,6 +1,7 @@
 // seg.stem_don: difference-of-normals stem removal, Euclidean clusters and
 // fill-back (mvs-ornamentals II-E, III-B; see stem_don.hpp for every step
-// and choice). Ours with nanoflann + TBB, and PCL's pipeline beside it.
+// and choice). Ours with a k-d tree (tb::PointIndex) + TBB, and PCL's
+// pipeline beside it.
 #include "methods/stage/seg/stem_don.hpp"
 
 #include <pcl/common/io.h>
@@ -22,13 +23,13 @@
 #include <fmt/format.h>
 #include <limits>
 #include <memory>
-#include <nanoflann.hpp>
 #include <numbers>
 #include <numeric>
 
 #include "core/error.hpp"
-#include "methods/common/graph.hpp"
-#include "methods/stage.hpp"
+#include "core/sample.hpp"
+#include "methods/common/point_index.hpp"
+#include "methods/stage/common/morton_point_index.hpp"
 
 namespace tb {
 namespace {
@@ -37,39 +38,6 @@ constexpr const char* kId = "seg.stem_don";
 constexpr double kDonMax = 0.70710678118654752;  // eq. 1 at 90 degrees: sqrt(2) / 2
 constexpr double kDieffenbachiaThreshold = 0.09;  // III-B
 constexpr std::size_t kSpacingNeighbours = 10;     // of the spacing estimate (ours)
-
-struct PointsAdaptor {
-  std::span<const Vec3> points;
-  [[nodiscard]] std::size_t kdtree_get_point_count() const { return points.size(); }
-  [[nodiscard]] double kdtree_get_pt(std::size_t i, std::size_t dim) const { return points[i][static_cast<int>(dim)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const {
-    return false;
-  }
-};
-using L2 = nanoflann::L2_Simple_Adaptor<double, PointsAdaptor, double, std::uint32_t>;
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<L2, PointsAdaptor, 3, std::uint32_t>;
-using Neighbour = std::pair<std::uint32_t, double>;
-
-struct Tree {
-  PointsAdaptor adaptor;
-  KdTree tree;
-  explicit Tree(std::span<const Vec3> pts)
-      : adaptor{pts}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {}
-  void ball(const Vec3& q, double r, std::vector<Neighbour>& out) const {
-    out.clear();
-    nanoflann::SearchParams params;
-    params.sorted = false;
-    tree.radiusSearch(q.data(), r * r, out, params);
-  }
-  // Squared distance to the nearest point.
-  [[nodiscard]] double nearest2(const Vec3& q) const {
-    std::uint32_t idx = 0;
-    double d2 = std::numeric_limits<double>::infinity();
-    tree.knnSearch(q.data(), 1, &idx, &d2);
-    return d2;
-  }
-};
 
 template <class F>
 void parallel_points(std::size_t n, std::size_t grain, F&& f) {
@@ -80,38 +48,19 @@ void parallel_points(std::size_t n, std::size_t grain, F&& f) {
 
 void check_points(std::span<const Vec3> points, const StemDonOptions& o) {
   if (points.size() < static_cast<std::size_t>(std::max(o.min_cluster, 3)))
-    fail(fmt::format("{}: need at least min_cluster = {} points (and 3 for a normal), got {}", kId, o.min_cluster,
+    fail(fmt::format("need at least min_cluster = {} points (and 3 for a normal), got {}", o.min_cluster,
                      points.size()));
   if (points.size() >= std::numeric_limits<std::uint32_t>::max())
-    fail(fmt::format("{}: at most {} points, got {}", kId, std::numeric_limits<std::uint32_t>::max() - 1,
-                     points.size()));
+    fail(fmt::format("at most {} points, got {}", std::numeric_limits<std::uint32_t>::max() - 1, points.size()));
   for (std::size_t i = 0; i < points.size(); ++i)
-    if (!points[i].allFinite()) fail(fmt::format("{}: point {} is not finite", kId, i));
-}
-
-void check_options(const StemDonOptions& o) {
-  if (!(o.spacing >= 0.0 && o.spacing <= 1.0)) fail(fmt::format("{}: spacing must lie in [0, 1] m, got {}", kId, o.spacing));
-  if (!(o.r1_factor >= 0.5 && o.r1_factor <= 100.0))
-    fail(fmt::format("{}: r1_factor must lie in [0.5, 100], got {}", kId, o.r1_factor));
-  if (!(o.r2_factor > 1.0 && o.r2_factor <= 100.0))
-    fail(fmt::format("{}: r2_factor must lie in (1, 100] (r2 > r1), got {}", kId, o.r2_factor));
-  if (!(o.threshold > 0.0 && o.threshold <= 1.0))
-    fail(fmt::format("{}: threshold must lie in (0, 1], got {}", kId, o.threshold));
-  if (o.min_cluster < 1) fail(fmt::format("{}: min_cluster must be >= 1, got {}", kId, o.min_cluster));
-  if (!(o.r3_factor > 0.0 && o.r3_factor <= 100.0))
-    fail(fmt::format("{}: r3_factor must lie in (0, 100], got {}", kId, o.r3_factor));
-  if (!(o.r4_factor >= 0.0 && o.r4_factor <= 100.0))
-    fail(fmt::format("{}: r4_factor must lie in [0, 100], got {}", kId, o.r4_factor));
-  if (o.fill_passes < 1 || o.fill_passes > 100)
-    fail(fmt::format("{}: fill_passes must lie in [1, 100], got {}", kId, o.fill_passes));
+    if (!points[i].allFinite()) fail(fmt::format("point {} is not finite", i));
 }
 
 // The radii from the options and the (measured or given) spacing.
 void set_radii(std::span<const Vec3> points, const StemDonOptions& o, StemDonResult& r) {
   r.spacing = o.spacing > 0.0 ? o.spacing : mean_point_spacing(points, kId);
   if (!(r.spacing > 0.0))
-    fail(fmt::format("{}: the average point distance is {} m (coincident points?): no radius to work at", kId,
-                     r.spacing));
+    fail(fmt::format("the average point distance is {} m (coincident points?): no radius to work at", r.spacing));
   r.r1 = o.r1_factor * r.spacing;
   r.r2 = o.r2_factor * r.r1;
   r.r3 = o.r3_factor * r.r2;
@@ -165,11 +114,12 @@ std::vector<std::uint32_t> euclidean_components(std::span<const Vec3> pts, doubl
     }
   };
   if (n > 0) {
-    const Tree tree(pts);
+    const PointIndex index(pts, 10);
+    const double r3_2 = r3 * r3;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 512), [&](const tbb::blocked_range<std::size_t>& r) {
       std::vector<Neighbour> found;
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
-        tree.ball(pts[i], r3, found);
+        index.within(pts[i], r3_2, found);
         const auto ii = static_cast<std::uint32_t>(i);
         for (const auto& [j, d2] : found)
           if (j > ii && find(ii) != find(j)) unite(ii, j);
@@ -238,35 +188,6 @@ std::vector<Vec3> gather(std::span<const Vec3> points, const std::vector<std::si
   return out;
 }
 
-const OptionBinder<StemDonOptions>& binder() {
-  static const OptionBinder<StemDonOptions> b = [] {
-    OptionBinder<StemDonOptions> o;
-    const std::string paper = "mvs-ornamentals III-B";
-    o.option("spacing", &StemDonOptions::spacing, 0.0, 1.0, "m",
-             "average point distance the radii scale with; 0 = measured (sampling step: r10 sqrt(pi / 10), mean)",
-             "ours: the paper gives the measured value per sample (0.002 m Maranta, 0.0005 m Dieffenbachia)");
-    o.option("r1_factor", &StemDonOptions::r1_factor, 0.5, 100.0, "", "r1 = r1_factor x spacing (small DoN scale)",
-             paper);
-    o.option("r2_factor", &StemDonOptions::r2_factor, 1.000001, 100.0, "", "r2 = r2_factor x r1 (large DoN scale)",
-             paper);
-    o.option("threshold", &StemDonOptions::threshold, 1e-6, 1.0, "",
-             "DoN at or above this is a stem candidate; unset, 0.09 for a Dieffenbachia sample (species), else 0.03",
-             paper + " (0.03 Maranta, 0.09 Dieffenbachia)");
-    o.option("normalized", &StemDonOptions::normalized, 0, 1, "",
-             "threshold the DoN divided by its maximum sqrt(2)/2 (1) or eq. 1's value (0)", paper);
-    o.option("min_cluster", &StemDonOptions::min_cluster, 1, 1e9, "count",
-             "leaf-candidate Euclidean clusters with fewer points are stem fragments", "mvs-ornamentals II-E");
-    o.option("r3_factor", &StemDonOptions::r3_factor, 1e-6, 100.0, "", "r3 = r3_factor x r2 (cluster radius)",
-             paper + " (r3 = r2)");
-    o.option("r4_factor", &StemDonOptions::r4_factor, 0.0, 100.0, "",
-             "r4 = r4_factor x r2 (fill-back radius); 0 = no fill-back", paper + " (r4 = r2)");
-    o.option("fill_passes", &StemDonOptions::fill_passes, 1, 100, "count", "fill-back traversals",
-             "ours: the paper's single traversal by default; more grow the canopy into the DoN-removed points");
-    return o;
-  }();
-  return b;
-}
-
 bool names_dieffenbachia(std::string species) {
   std::transform(species.begin(), species.end(), species.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -275,16 +196,45 @@ bool names_dieffenbachia(std::string species) {
 
 }  // namespace
 
+const OptionTable<StemDonOptions>& StemDonOptions::table() {
+  using O = StemDonOptions;
+  static const auto t = [] {
+    const std::string paper = "mvs-ornamentals III-B";
+    return OptionTable<O>()
+        .option("spacing", &O::spacing, Range::closed(0, 1), "m",
+                "average point distance the radii scale with; 0 = measured (sampling step: r10 sqrt(pi / 10), mean)",
+                "ours: the paper gives the measured value per sample (0.002 m Maranta, 0.0005 m Dieffenbachia)")
+        .option("r1_factor", &O::r1_factor, Range::closed(0.5, 100), "", "r1 = r1_factor x spacing (small DoN scale)",
+                paper)
+        .option("r2_factor", &O::r2_factor, Range::open_closed(1, 100), "", "r2 = r2_factor x r1 (large DoN scale)",
+                paper)
+        .option("threshold", &O::threshold, Range::open_closed(0, 1), "",
+                "DoN at or above this is a stem candidate; unset, 0.09 for a Dieffenbachia sample (species), else 0.03",
+                paper + " (0.03 Maranta, 0.09 Dieffenbachia)")
+        .flag("normalized", &O::normalized,
+              "threshold the DoN divided by its maximum sqrt(2)/2 (1) or eq. 1's value (0)", paper)
+        .option("min_cluster", &O::min_cluster, Range::closed(1, 1e9), "count",
+                "leaf-candidate Euclidean clusters with fewer points are stem fragments", "mvs-ornamentals II-E")
+        .option("r3_factor", &O::r3_factor, Range::open_closed(0, 100), "", "r3 = r3_factor x r2 (cluster radius)",
+                paper + " (r3 = r2)")
+        .option("r4_factor", &O::r4_factor, Range::closed(0, 100), "",
+                "r4 = r4_factor x r2 (fill-back radius); 0 = no fill-back", paper + " (r4 = r2)")
+        .option("fill_passes", &O::fill_passes, Range::closed(1, 100), "count", "fill-back traversals",
+                "ours: the paper's single traversal by default; more grow the canopy into the DoN-removed points");
+  }();
+  return t;
+}
+
 double mean_point_spacing(std::span<const Vec3> points, const std::string& who) {
   constexpr std::size_t k = kSpacingNeighbours;
   if (points.size() < k + 1)
     fail(fmt::format("{}: the average point distance needs {} points, got {}", who, k + 1, points.size()));
-  const Tree tree(points);
+  const PointIndex index(points, 10);
   std::vector<double> spacing(points.size(), 0.0);
   parallel_points(points.size(), 2048, [&](std::size_t i) {
     std::uint32_t idx[k + 1];
     double d2[k + 1];
-    const std::size_t got = tree.tree.knnSearch(points[i].data(), k + 1, idx, d2);
+    const std::size_t got = index.knn(points[i], k + 1, idx, d2);
     // The point itself (or a coincident one) is among them: the (k+1)-th
     // is the k-th other point. k points in a disc of radius r_k: one per
     // pi r_k^2 / k of surface.
@@ -295,21 +245,20 @@ double mean_point_spacing(std::span<const Vec3> points, const std::string& who) 
 
 std::vector<float> difference_of_normals(std::span<const Vec3> points, double r1, double r2, bool normalized) {
   if (!(r1 > 0.0 && r2 > r1) || !std::isfinite(r2))
-    fail(fmt::format("{}: the DoN radii must satisfy 0 < r1 < r2, got r1 = {} m, r2 = {} m", kId, r1, r2));
+    fail(fmt::format("the DoN radii must satisfy 0 < r1 < r2, got r1 = {} m, r2 = {} m", r1, r2));
   const std::size_t n = points.size();
   std::vector<float> don(n, std::numeric_limits<float>::quiet_NaN());
   if (n == 0) return don;
   // Morton order: the searches of neighbouring points touch nearby memory.
-  const std::vector<std::uint32_t> order = morton_order(points);
-  std::vector<Vec3> sorted(n);
-  for (std::size_t k = 0; k < n; ++k) sorted[k] = points[order[k]];
-  const Tree tree(sorted);
-  const double r1_2 = r1 * r1;
+  const MortonPointIndex index(points, 10);
+  const std::span<const Vec3> sorted = index.sorted();
+  const std::vector<std::uint32_t>& order = index.order();
+  const double r1_2 = r1 * r1, r2_2 = r2 * r2;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
     std::vector<Neighbour> found;
     for (std::size_t k = range.begin(); k != range.end(); ++k) {
       const Vec3& q = sorted[k];
-      tree.ball(q, r2, found);
+      index.within(q, r2_2, found);
       // Sums about the query point (conditioning); both scales at once.
       Vec3 s1 = Vec3::Zero(), s2 = Vec3::Zero();
       Eigen::Matrix3d m1 = Eigen::Matrix3d::Zero(), m2 = Eigen::Matrix3d::Zero();
@@ -332,7 +281,7 @@ std::vector<float> difference_of_normals(std::span<const Vec3> points, double r1
 }
 
 StemDonResult remove_stems_don(std::span<const Vec3> points, const StemDonOptions& options) {
-  check_options(options);
+  StemDonOptions::table().check(options);
   check_points(points, options);
   StemDonResult r;
   set_radii(points, options, r);
@@ -345,17 +294,18 @@ StemDonResult remove_stems_don(std::span<const Vec3> points, const StemDonOption
       },
       [&](const std::vector<std::size_t>& canopy, const std::vector<std::size_t>& removed) {
         const std::vector<Vec3> kept = gather(points, canopy);
-        const Tree tree(kept);
+        const PointIndex index(kept, 10);
         std::vector<char> back(removed.size(), 0);
         const double r4_2 = r.r4 * r.r4;
-        parallel_points(removed.size(), 1024, [&](std::size_t k) { back[k] = tree.nearest2(points[removed[k]]) < r4_2; });
+        parallel_points(removed.size(), 1024,
+                        [&](std::size_t k) { back[k] = index.nearest_squared_distance(points[removed[k]]) < r4_2; });
         return back;
       });
   return r;
 }
 
 StemDonResult remove_stems_don_pcl(std::span<const Vec3> points, const StemDonOptions& options) {
-  check_options(options);
+  StemDonOptions::table().check(options);
   check_points(points, options);
   StemDonResult r;
   set_radii(points, options, r);
@@ -401,7 +351,7 @@ StemDonResult remove_stems_don_pcl(std::span<const Vec3> points, const StemDonOp
   don.setInputCloud(cloud);
   don.setNormalScaleSmall(small);
   don.setNormalScaleLarge(large);
-  if (!don.initCompute()) fail(fmt::format("{}: PCL's DifferenceOfNormalsEstimation refused its input", kId));
+  if (!don.initCompute()) fail("PCL's DifferenceOfNormalsEstimation refused its input");
   pcl::PointCloud<pcl::PointNormal> out;
   pcl::copyPointCloud(*cloud, out);
   don.computeFeature(out);
@@ -451,15 +401,19 @@ StemDonResult remove_stems_don_pcl(std::span<const Vec3> points, const StemDonOp
   return r;
 }
 
-void register_seg_stem_don(StageCatalogue& registry) {
+Stage seg_stem_don_stage() {
+  // Not make_stage's typed function: the threshold's default depends on the
+  // sample's species unless the call sets it, which the filled-in options
+  // cannot tell.
   Stage s;
-  s.id = kId;
-  s.citation = {"mvs-ornamentals", "II-E, eq. 1, Fig. 4; III-B"};
-  s.summary = "stem removal: difference of normals at r1 = 2 x spacing and r2 = 2 r1, Euclidean clusters < 200 points "
-              "removed, fill-back within r4 = r2; the cloud becomes the canopy, part stem the rest";
-  s.options = binder().specs();
+  static_cast<StageInfo&>(s) = {
+      .id = kId,
+      .citation = {"mvs-ornamentals", "II-E, eq. 1, Fig. 4; III-B"},
+      .summary = "stem removal: difference of normals at r1 = 2 x spacing and r2 = 2 r1, Euclidean clusters < 200 "
+                 "points removed, fill-back within r4 = r2; the cloud becomes the canopy, part stem the rest"};
+  s.options = StemDonOptions::table().specs();
   s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
-    StemDonOptions o = binder().apply(kId, call.settings);
+    StemDonOptions o = StemDonOptions::table().apply(call.settings);
     const bool by_species = !call.settings.count("threshold") && names_dieffenbachia(sample.species);
     if (by_species) o.threshold = kDieffenbachiaThreshold;
     const StemDonResult r = remove_stems_don(sample.cloud.points, o);
@@ -483,7 +437,7 @@ void register_seg_stem_don(StageCatalogue& registry) {
         r.leaf.size() + r.stem.size(), r.fragments_removed, r.clusters_removed, o.min_cluster, r.filled_back,
         r.leaf.size(), r.stem.size()));
   };
-  registry.add(std::move(s));
+  return s;
 }
 
 }  // namespace tb

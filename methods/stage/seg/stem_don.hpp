@@ -36,7 +36,7 @@
 //       cluster then falls under 200 points and nothing is left; with this
 //       reading it keeps 3.8 %, and the canopy after fill-back 17 % of the
 //       leaf points (the paper: 97.4 %); at 0.09 (Dieffenbachia's) 99 %
-//       (tests/methods/stage_stem_don_test.cpp). The synthetic MVS noise
+//       (tests/methods/stage/seg/stem_don_test.cpp). The synthetic MVS noise
 //       (0.5 mm at ~1 mm spacing) is what the 0.03 does not survive.
 //   normals: PCA over every point within r (itself included, strict <),
 //       as PCL's NormalEstimation with a search radius; a point with fewer
@@ -50,19 +50,20 @@
 //   fill_passes > 1 repeats the fill-back from the grown canopy (the
 //       paper's is one pass, the default).
 //
-// Implementation: points ordered along a Morton curve (locality), one
-// nanoflann radius search at r2 per point gives both scales' covariances,
-// TBB over points; clusters by a concurrent union-find over r3 neighbours
-// (the partition does not depend on thread timing); fill-back by a nearest
-// neighbour query per candidate into a k-d tree of the canopy. O(n log n)
-// searches, each over ~pi (r2 / spacing)^2 neighbours on a surface.
+// Implementation: points ordered along a Morton curve (locality:
+// MortonPointIndex), one radius search at r2 per point gives both scales'
+// covariances, TBB over points; clusters by a concurrent union-find over r3
+// neighbours (the partition does not depend on thread timing); fill-back by
+// a nearest neighbour query per candidate into a k-d tree of the canopy.
+// O(n log n) searches, each over ~pi (r2 / spacing)^2 neighbours on a
+// surface.
 // remove_stems_don_pcl is the same pipeline from PCL's NormalEstimation,
 // DifferenceOfNormalsEstimation, EuclideanClusterExtraction and
 // KdTreeFLANN, the reference the tests and benchmarks compare with.
 //
 // Preconditions: finite points, at least min_cluster of them (fewer: every
 // leaf cluster would be removed), not all coincident. Throws tb::Error
-// naming seg.stem_don and the value otherwise. Deterministic.
+// naming the value otherwise. Deterministic.
 #pragma once
 
 #include <cstddef>
@@ -71,21 +72,22 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "methods/options.hpp"
+#include "methods/stage.hpp"
 
 namespace tb {
 
-class StageCatalogue;
-
 struct StemDonOptions {
-  double spacing = 0.0;     // m, average point distance; 0 = measured (sampling step, see above), [0, 1] (ours)
-  double r1_factor = 2.0;   // r1 = r1_factor x spacing, [0.5, 100] (mvs-ornamentals III-B)
-  double r2_factor = 2.0;   // r2 = r2_factor x r1, (1, 100] (mvs-ornamentals III-B)
-  double threshold = 0.03;  // DoN >= threshold: stem candidate, (0, 1] (III-B: 0.03 Maranta, 0.09 Dieffenbachia)
-  bool normalized = true;   // threshold the DoN divided by its maximum sqrt(2)/2 (mvs-ornamentals III-B)
-  int min_cluster = 200;    // leaf-candidate clusters with fewer points are removed, [1, 1e9] (mvs-ornamentals II-E)
-  double r3_factor = 1.0;   // r3 = r3_factor x r2, clustering radius, (0, 100] (III-B: r3 = r2)
-  double r4_factor = 1.0;   // r4 = r4_factor x r2, fill-back radius, [0, 100] (III-B: r4 = r2); 0 = no fill-back
-  int fill_passes = 1;      // fill-back traversals, [1, 100] (the paper: 1; more: ours)
+  double spacing = 0.0;     // m, average point distance; 0 = measured (sampling step, see above)
+  double r1_factor = 2.0;   // r1 = r1_factor x spacing
+  double r2_factor = 2.0;   // r2 = r2_factor x r1
+  double threshold = 0.03;  // DoN >= threshold: stem candidate (III-B: 0.03 Maranta, 0.09 Dieffenbachia)
+  bool normalized = true;   // threshold the DoN divided by its maximum sqrt(2)/2
+  int min_cluster = 200;    // leaf-candidate clusters with fewer points are removed
+  double r3_factor = 1.0;   // r3 = r3_factor x r2, clustering radius
+  double r4_factor = 1.0;   // r4 = r4_factor x r2, fill-back radius; 0 = no fill-back
+  int fill_passes = 1;      // fill-back traversals (the paper: 1)
+  [[nodiscard]] static const OptionTable<StemDonOptions>& table();
 };
 
 // What the stem removal separated; indices into the input points.
@@ -107,7 +109,7 @@ struct StemDonResult {
 
 // The average point distance as read above: the mean over the points of
 // r10 sqrt(pi / 10), r10 the distance to the 10th nearest other point, m
-// (a nanoflann 11-NN query per point). Throws tb::Error naming `who` with
+// (an 11-NN query per point). Throws tb::Error naming `who` with
 // fewer than 11 points.
 [[nodiscard]] double mean_point_spacing(std::span<const Vec3> points, const std::string& who);
 
@@ -116,7 +118,7 @@ struct StemDonResult {
 [[nodiscard]] std::vector<float> difference_of_normals(std::span<const Vec3> points, double r1, double r2,
                                                        bool normalized);
 
-// The whole stem removal (II-E) with our nanoflann + TBB implementation.
+// The whole stem removal (II-E) with our k-d tree + TBB implementation.
 [[nodiscard]] StemDonResult remove_stems_don(std::span<const Vec3> points, const StemDonOptions& options = {});
 
 // The same with PCL's classes (float coordinates about the centroid);
@@ -124,11 +126,11 @@ struct StemDonResult {
 // radius and threshold boundaries.
 [[nodiscard]] StemDonResult remove_stems_don_pcl(std::span<const Vec3> points, const StemDonOptions& options = {});
 
-// The stage: the cloud becomes the canopy (leaf points), parts["stem"]
-// (kPartStem) the stem points, both with their attributes (true labels
-// included). It does not separate leaves (the clusters it finds are not
-// leaves: touching leaves share one); seg.overlap_curvature and
-// seg.region_growing do.
-void register_seg_stem_don(StageCatalogue& registry);
+// The catalogue entry (methods/stage/catalogue.cpp): the cloud becomes the
+// canopy (leaf points), parts["stem"] (kPartStem) the stem points, both with
+// their attributes (true labels included). It does not separate leaves (the
+// clusters it finds are not leaves: touching leaves share one);
+// seg.overlap_curvature and seg.region_growing do.
+[[nodiscard]] Stage seg_stem_don_stage();
 
 }  // namespace tb

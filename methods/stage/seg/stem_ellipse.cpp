@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "methods/stage.hpp"
+#include "core/sample.hpp"
 
 namespace tb {
 namespace {
@@ -15,11 +15,30 @@ constexpr const char* kId = "seg.stem_ellipse";
 
 }  // namespace
 
+const OptionTable<StemEllipseOptions>& StemEllipseOptions::table() {
+  using O = StemEllipseOptions;
+  static const auto t =
+      OptionTable<O>()
+          .option("section_height", &O::section_height, Range::closed(0, 10), "m",
+                  "height of the stalk section above the plant's lowest point", "ours: as stem.ransac_ellipse")
+          .option("section_half_thickness", &O::section_half_thickness, Range::closed(1e-5, 1), "m",
+                  "half the thickness of the stalk section", "ours: as stem.ransac_ellipse")
+          .option("inlier_distance", &O::inlier_distance, Range::open_closed(0, 1), "m",
+                  "a point this close to the ellipse is a standard point; the stem is the ellipse grown by it",
+                  "ours: corn-kinect's 'set threshold' is not printed")
+          .option("max_fits", &O::max_fits, Range::closed(1, 1e7), "count",
+                  "most six-point groups (the paper: all n / 6)", "ours: as stem.ransac_ellipse")
+          .option("section_radius", &O::section_radius, Range::closed(0, 10), "m",
+                  "section points this close to the z axis (the stalk's line); 0 = all",
+                  "ours: corn-kinect moves the stalk onto z; keeps drooping leaf tips out of the fit");
+  return t;
+}
+
 StemEllipseSegmentation stem_ellipse_segmentation(std::span<const Vec3> plant, const StemEllipseOptions& o,
                                                   std::uint64_t seed) {
+  StemEllipseOptions::table().check(o);
   const RansacEllipseOptions fit = o.fit();
-  check_ransac_ellipse(fit, kId);
-  if (plant.empty()) fail(fmt::format("{}: the plant cloud is empty", kId));
+  if (plant.empty()) fail("the plant cloud is empty");
   const StalkSection section = stalk_section(plant, fit, kId);  // stem.ransac_ellipse's section and fit
   StemEllipseSegmentation out;
   out.fit = ransac_ellipse_2d(section.xy, fit, seed);
@@ -32,60 +51,34 @@ StemEllipseSegmentation stem_ellipse_segmentation(std::span<const Vec3> plant, c
   return out;
 }
 
-namespace {
-
-const OptionBinder<StemEllipseOptions>& binder() {
-  static const OptionBinder<StemEllipseOptions> b = [] {
-    OptionBinder<StemEllipseOptions> o;
-    o.option("section_height", &StemEllipseOptions::section_height, 0.0, 10.0, "m",
-             "height of the stalk section above the plant's lowest point", "ours: as stem.ransac_ellipse");
-    o.option("section_half_thickness", &StemEllipseOptions::section_half_thickness, 1e-5, 1.0, "m",
-             "half the thickness of the stalk section", "ours: as stem.ransac_ellipse");
-    o.option("inlier_distance", &StemEllipseOptions::inlier_distance, 1e-9, 1.0, "m",
-             "a point this close to the ellipse is a standard point; the stem is the ellipse grown by it",
-             "ours: corn-kinect's 'set threshold' is not printed");
-    o.option("max_fits", &StemEllipseOptions::max_fits, 1, 1e7, "count", "most six-point groups (the paper: all n / 6)",
-             "ours: as stem.ransac_ellipse");
-    o.option("section_radius", &StemEllipseOptions::section_radius, 0.0, 10.0, "m",
-             "section points this close to the z axis (the stalk's line); 0 = all",
-             "ours: corn-kinect moves the stalk onto z; keeps drooping leaf tips out of the fit");
-    return o;
-  }();
-  return b;
-}
-
-}  // namespace
-
-void register_seg_stem_ellipse(StageCatalogue& registry) {
-  Stage s;
-  s.id = kId;
-  s.citation = {"corn-kinect", "(1) Ellipse fitting of corn stalk, Fig. 7(b)"};
-  s.summary = "six-point least-squares conics on the stalk section; the plant points inside the best ellipse are the "
-              "stem (part stem), the rest stay for the leaves";
-  s.options = binder().specs();
-  s.apply = [](Sample& sample, const StageCall& call, StageReport& report) {
-    const StemEllipseOptions o = binder().apply(kId, call.settings);
-    if ((sample.frame.up - Vec3::UnitZ()).norm() > 1e-9)
-      fail(fmt::format("{}: needs the stalk along z (z up); the sample's up is ({}, {}, {})", kId, sample.frame.up.x(),
-                       sample.frame.up.y(), sample.frame.up.z()));
-    const StemEllipseSegmentation r = stem_ellipse_segmentation(sample.cloud.points, o, call.seed);
-    sample.parts[kPartStem] = sample.cloud.subset(r.stem);
-    sample.cloud = sample.cloud.subset(r.rest);
-    auto& v = report.values;
-    v["stem_points"] = static_cast<double>(r.stem.size());
-    v["leaf_points"] = static_cast<double>(r.rest.size());
-    v["section_points"] = static_cast<double>(r.fit.section_points);
-    v["inliers"] = static_cast<double>(r.fit.inliers);
-    v["major_axis"] = r.fit.ellipse.major;
-    v["minor_axis"] = r.fit.ellipse.minor;
-    v["section_z"] = r.fit.section_z;
-    report.notes.push_back(fmt::format(
-        "{}: stalk ellipse {:.1f} x {:.1f} mm at ({:.4f}, {:.4f}) m from {} section points at z = {:.4f} m ({} "
-        "standard points); {} stem points, {} left for the leaves",
-        kId, r.fit.ellipse.major * 1e3, r.fit.ellipse.minor * 1e3, r.fit.ellipse.centre.x(), r.fit.ellipse.centre.y(),
-        r.fit.section_points, r.fit.section_z, r.fit.inliers, r.stem.size(), r.rest.size()));
-  };
-  registry.add(std::move(s));
+Stage seg_stem_ellipse_stage() {
+  return make_stage<StemEllipseOptions>(
+      {.id = kId,
+       .citation = {"corn-kinect", "(1) Ellipse fitting of corn stalk, Fig. 7(b)"},
+       .summary = "six-point least-squares conics on the stalk section; the plant points inside the best ellipse are "
+                  "the stem (part stem), the rest stay for the leaves"},
+      [](Sample& sample, const StemEllipseOptions& o, std::uint64_t seed, StageReport& report) {
+        if ((sample.frame.up - Vec3::UnitZ()).norm() > 1e-9)
+          fail(fmt::format("needs the stalk along z (z up); the sample's up is ({}, {}, {})", sample.frame.up.x(),
+                           sample.frame.up.y(), sample.frame.up.z()));
+        const StemEllipseSegmentation r = stem_ellipse_segmentation(sample.cloud.points, o, seed);
+        sample.parts[kPartStem] = sample.cloud.subset(r.stem);
+        sample.cloud = sample.cloud.subset(r.rest);
+        auto& v = report.values;
+        v["stem_points"] = static_cast<double>(r.stem.size());
+        v["leaf_points"] = static_cast<double>(r.rest.size());
+        v["section_points"] = static_cast<double>(r.fit.section_points);
+        v["inliers"] = static_cast<double>(r.fit.inliers);
+        v["major_axis"] = r.fit.ellipse.major;
+        v["minor_axis"] = r.fit.ellipse.minor;
+        v["section_z"] = r.fit.section_z;
+        report.notes.push_back(fmt::format(
+            "{}: stalk ellipse {:.1f} x {:.1f} mm at ({:.4f}, {:.4f}) m from {} section points at z = {:.4f} m ({} "
+            "standard points); {} stem points, {} left for the leaves",
+            kId, r.fit.ellipse.major * 1e3, r.fit.ellipse.minor * 1e3, r.fit.ellipse.centre.x(),
+            r.fit.ellipse.centre.y(), r.fit.section_points, r.fit.section_z, r.fit.inliers, r.stem.size(),
+            r.rest.size()));
+      });
 }
 
 }  // namespace tb

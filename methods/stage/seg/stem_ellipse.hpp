@@ -21,8 +21,8 @@
 //       refit) are stem.ransac_ellipse's.
 //
 // Preconditions: z up; at least 6 section points. Throws tb::Error naming
-// seg.stem_ellipse and the value otherwise. Deterministic given the seed.
-// Cost O(min(n_s / 6, max_fits) n_s) for n_s section points, plus O(n).
+// the value otherwise. Deterministic given the seed. Complexity
+// O(min(n_s / 6, max_fits) n_s) for n_s section points, plus O(n).
 #pragma once
 
 #include <cstddef>
@@ -31,19 +31,20 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "methods/options.hpp"
+#include "methods/stage.hpp"
 #include "methods/stem/stem_ransac_ellipse.hpp"
 
 namespace tb {
 
-class StageCatalogue;
-
 struct StemEllipseOptions {
   // As stem.ransac_ellipse's (RansacEllipseOptions), all ours.
-  double section_height = 0.02;          // m above the lowest point, [0, 10]
-  double section_half_thickness = 0.005; // m, [1e-5, 1]
-  double inlier_distance = 0.002;        // m, (0, 1]
-  int max_fits = 2000;                   // [1, 1e7]
-  double section_radius = 0.05;          // m, section points this close to the z axis, [0, 10]; 0 = all (ours)
+  double section_height = 0.02;           // m above the lowest point
+  double section_half_thickness = 0.005;  // m
+  double inlier_distance = 0.002;         // m
+  int max_fits = 2000;
+  double section_radius = 0.05;  // m, section points this close to the z axis; 0 = all
+  [[nodiscard]] static const OptionTable<StemEllipseOptions>& table();
   [[nodiscard]] RansacEllipseOptions fit() const {
     RansacEllipseOptions f;
     f.section_height = section_height;
@@ -64,6 +65,7 @@ struct StemEllipseSegmentation {
 [[nodiscard]] StemEllipseSegmentation stem_ellipse_segmentation(std::span<const Vec3> plant,
                                                                 const StemEllipseOptions& options, std::uint64_t seed);
 
-void register_seg_stem_ellipse(StageCatalogue& registry);
+// The catalogue entry (methods/stage/catalogue.cpp).
+[[nodiscard]] Stage seg_stem_ellipse_stage();
 
 }  // namespace tb

@@ -169,7 +169,7 @@ TEST(StageCornLeafCut, Errors) {
   CornLeafCutOptions o;
   o.cut_thickness = 0;
   EXPECT_EQ(message_of([&] { (void)corn_leaf_cut(constructed_plant().points, o); }),
-            "seg.corn_leaf_cut: cut_thickness must lie in [1, 100] px, got 0");
+            "option cut_thickness = 0 is outside its valid range [1, 100]");
   StageCall call;
   call.settings = {{"pixel", "2"}};
   EXPECT_NE(message_of([&] { (void)apply_stage(stage, s, call); }).find("pixel"), std::string::npos);

@@ -1,8 +1,7 @@
-// seg.overlap_curvature and seg.region_growing (mvs-ornamentals II-F,
-// III-C; corn-kinect's region growing): the curvature of constructed
-// neighbourhoods (a plane, a right-angle crease, an isotropic blob), two
-// touching leaves separated into two leaves matching the truth, our region
-// growing against PCL's, errors, the stages' parts, and the whole chain
+// seg.region_growing (mvs-ornamentals II-F, III-C; corn-kinect's region
+// growing): two touching leaves separated into two leaves matching the
+// truth (after seg.overlap_curvature), our region growing against PCL's,
+// errors, the stages' parts, and the whole chain
 // seg.stem_don -> seg.overlap_curvature -> seg.region_growing on a
 // synthetic Maranta plant and on the real labelled maize scans, scored by
 // label (leaves found of leaves true, leaf and stem point precision and
@@ -23,15 +22,18 @@
 
 #include "core/random.hpp"
 #include "methods/stage.hpp"
+#include "methods/stage/seg/overlap_curvature.hpp"
 #include "methods/stage/seg/region_growing.hpp"
 #include "methods/stage/seg/stem_don.hpp"
 #include "support/errors.hpp"
 #include "support/shared_data.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/scene.hpp"
+#include "constructed_leaves.hpp"
 
 using namespace tb;
 using tb::test::message_of;
+using tb::test::touching_leaves;
 
 namespace tb::test {
 
@@ -81,35 +83,6 @@ const std::vector<std::pair<std::string, PointCloud>>& real_maize() {
 }  // namespace tb::test
 
 namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-// A rectangle in the plane through `origin` spanned by unit u, v, sampled
-// on a jittered grid of step h with Gaussian noise along u x v.
-void rectangle(PointCloud& c, Rng& rng, const Vec3& origin, const Vec3& u, const Vec3& v, double lu, double lv,
-               double h, double noise, int label) {
-  const Vec3 n = u.cross(v).normalized();
-  for (int i = 0; i < static_cast<int>(lu / h); ++i)
-    for (int j = 0; j < static_cast<int>(lv / h); ++j) {
-      const double a = (i + 0.5 + rng.uniform(-0.3, 0.3)) * h, b = (j + 0.5 + rng.uniform(-0.3, 0.3)) * h;
-      c.points.push_back(origin + a * u + b * v + noise * rng.normal() * n);
-      c.labels.push_back(label);
-    }
-}
-
-// Two leaves that touch: leaf 1 horizontal (0.12 x 0.06 m), leaf 2 (0.10 x
-// 0.03 m) rising at `angle_deg` from a line across the middle of leaf 1,
-// its lower edge resting on it (Fig. 5 (b1): leaves connecting with each
-// other), 1.5 mm jittered grid, 0.1 mm noise.
-PointCloud touching_leaves(std::uint64_t seed, double angle_deg = 40.0) {
-  Rng rng(seed);
-  PointCloud c;
-  const double h = 0.0015, a = angle_deg * kPi / 180.0;
-  rectangle(c, rng, Vec3(0, 0, 0), Vec3::UnitX(), Vec3::UnitY(), 0.12, 0.06, h, 0.0001, organ::leaf(1));
-  rectangle(c, rng, Vec3(0.07, 0.015, 0.0), Vec3(std::cos(a), 0, std::sin(a)), Vec3::UnitY(), 0.10, 0.03, h, 0.0001,
-            organ::leaf(2));
-  return c;
-}
 
 struct LeafScore {
   int true_leaves = 0;
@@ -186,104 +159,7 @@ void run_chain(Sample& s, const Settings& don = {}, const Settings& overlap = {}
   (void)apply_stage(reg.get("seg.region_growing"), s, c);
 }
 
-// Grid points of the square |x|, |y| <= 0.012 (step 0.5 mm) in the plane
-// z = 0 (x >= 0 only when `half`), plus the vertical half-plane x = 0,
-// z > 0 (and, with `cross`, z < 0): a fold (L), a leaf resting on
-// another (T) or two crossing leaves (X), the origin on the contact line.
-PointCloud junction(bool half, bool cross) {
-  PointCloud c;
-  const double h = 0.0005;
-  for (int i = -24; i <= 24; ++i)
-    for (int j = -24; j <= 24; ++j) {
-      if (!(half && i < 0)) c.points.emplace_back(i * h, j * h, 0.0);
-      if (i != 0 && (i > 0 || cross)) c.points.emplace_back(0.0, j * h, i * h);
-    }
-  return c;
-}
-
-std::size_t origin_index(const PointCloud& c) {
-  for (std::size_t i = 0; i < c.size(); ++i)
-    if (c.points[i].isZero()) return i;
-  return c.size();
-}
-
 }  // namespace
-
-TEST(StageOverlapCurvature, PlaneBlobAndJunctionsAnalytic) {
-  Rng rng(2);
-  PointCloud plane;
-  rectangle(plane, rng, Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.05, 0.05, 0.001, 0.0, 1);
-  const auto flat = point_curvature(plane.points, 20, false, "test");
-  for (float s : flat) EXPECT_LT(s, 1e-9f);  // exactly planar neighbourhoods
-  EXPECT_TRUE(remove_overlap_curvature(plane.points).overlap.empty());
-
-  // An isotropic blob: s near its maximum 1/3, never above.
-  PointCloud blob;
-  for (int i = 0; i < 4000; ++i) blob.points.emplace_back(rng.normal(), rng.normal(), rng.normal());
-  const auto round = point_curvature(blob.points, 20, false, "test");
-  std::vector<float> sorted = round;
-  std::nth_element(sorted.begin(), sorted.begin() + 2000, sorted.end());
-  EXPECT_GT(sorted[2000], 0.15f);
-  for (float s : round) EXPECT_LE(s, 1.0f / 3.0f + 1e-6f);
-  const auto normalised = point_curvature(blob.points, 20, true, "test");
-  for (std::size_t i = 0; i < round.size(); ++i) EXPECT_FLOAT_EQ(normalised[i], 3 * round[i]);
-
-  // On the contact line a ball neighbourhood cuts discs and half-discs of
-  // radius rho out of the planes; with E[x] = 4 rho / (3 pi) and E[x^2] =
-  // rho^2 / 4 over a half-disc the covariance gives s exactly:
-  //   L (two half-discs at 90 deg):       1/4, 1/8, 1/8 - (4/3pi)^2 / 2   s = 0.0852
-  //   T (disc + half-disc, weights 2:1):  1/4, 1/6, 1/12 - (4/9pi)^2      s = 0.1319
-  //   X (two discs):                      1/4, 1/8, 1/8                   s = 1/4
-  // Normalised (x 3): 0.256, 0.396, 0.75 -- III-C's overlap points "lie in
-  // [0.4, 0.6]", and its 0.3 keeps a fold and removes a leaf resting on or
-  // crossing another.
-  const double m = 4.0 / (3.0 * kPi);
-  const double vx = 0.125 - 0.25 * m * m, cxz = -0.25 * m * m;  // L: var x = var z, cov(x, z)
-  const double s_l = (vx + cxz) / (0.25 + 2 * vx);
-  const double vz = 1.0 / 12.0 - m * m / 9.0;
-  const double s_t = vz / (0.25 + 1.0 / 6.0 + vz);
-  EXPECT_NEAR(s_l, 0.0852, 1e-4);
-  EXPECT_NEAR(s_t, 0.1319, 1e-4);
-  const int k = 700;  // a ball of ~6 mm over 0.5 mm steps: discs to ~1 %
-  for (const auto& [half, cross, expected] :
-       {std::tuple{true, false, s_l}, std::tuple{false, false, s_t}, std::tuple{false, true, 0.25}}) {
-    const PointCloud c = junction(half, cross);
-    const std::size_t o = origin_index(c);
-    ASSERT_LT(o, c.size());
-    const auto s = point_curvature(c.points, k, false, "test");
-    EXPECT_NEAR(s[o], expected, 0.01) << half << cross;
-    const OverlapCurvatureResult r = remove_overlap_curvature(c.points);
-    const bool removed = std::binary_search(r.overlap.begin(), r.overlap.end(), o);
-    EXPECT_EQ(removed, !half) << half << cross;  // the fold stays, T and X go
-    // Far from the line every neighbourhood is planar: kept.
-    for (auto i : r.overlap) EXPECT_LT(std::min(std::abs(c.points[i].x()), std::abs(c.points[i].z())), 0.003) << i;
-  }
-}
-
-TEST(StageOverlapCurvature, ErrorsNameTheStageAndTheValue) {
-  std::vector<Vec3> few(10, Vec3::Zero());
-  for (int i = 0; i < 10; ++i) few[i] = Vec3(i, i * i, 0);
-  EXPECT_EQ(message_of([&] { (void)remove_overlap_curvature(few); }),
-            "seg.overlap_curvature: k = 20 neighbours need at least 20 points, got 10");
-  OverlapCurvatureOptions o;
-  o.threshold = 1.5;
-  EXPECT_EQ(message_of([&] { (void)remove_overlap_curvature(few, o); }),
-            "seg.overlap_curvature: threshold must lie in (0, 1], got 1.5");
-  o = {};
-  o.neighbours = 2;
-  EXPECT_EQ(message_of([&] { (void)remove_overlap_curvature(few, o); }),
-            "seg.overlap_curvature: neighbours (k) must lie in [3, 1000], got 2");
-  RegionGrowingOptions g;
-  EXPECT_EQ(message_of([&] { (void)grow_leaf_regions(few, g); }),
-            "seg.region_growing: 30 neighbours need at least 30 points, got 10");
-  g.smoothness_deg = 0;
-  EXPECT_EQ(message_of([&] { (void)grow_leaf_regions(few, g); }),
-            "seg.region_growing: smoothness_deg must lie in (0, 90], got 0");
-  g = {};
-  g.curvature_threshold = -1;
-  EXPECT_EQ(message_of([&] { (void)grow_leaf_regions(few, g); }),
-            "seg.region_growing: curvature_threshold must lie in (0, 1], got -1");
-}
 
 TEST(StageRegionGrowing, TwoTouchingLeavesGiveTwoLeaves) {
   for (double angle : {40.0, 60.0, 90.0}) {
@@ -356,6 +232,21 @@ TEST(StageRegionGrowing, OursAgreesWithPcl) {
                        static_cast<double>(ours.regions[r].size() + pcl.regions[r].size() - common.size());
     EXPECT_GT(iou, 0.98) << r;
   }
+}
+
+TEST(StageRegionGrowing, ErrorsNameTheValue) {
+  std::vector<Vec3> few(10, Vec3::Zero());
+  for (int i = 0; i < 10; ++i) few[i] = Vec3(i, i * i, 0);
+  RegionGrowingOptions g;
+  EXPECT_EQ(message_of([&] { (void)grow_leaf_regions(few, g); }),
+            "30 neighbours need at least 30 points, got 10");
+  g.smoothness_deg = 0;
+  EXPECT_EQ(message_of([&] { (void)grow_leaf_regions(few, g); }),
+            "option smoothness_deg = 0 is outside its valid range (0, 90]");
+  g = {};
+  g.curvature_threshold = -1;
+  EXPECT_EQ(message_of([&] { (void)grow_leaf_regions(few, g); }),
+            "option curvature_threshold = -1 is outside its valid range (0, 1]");
 }
 
 TEST(StageRegionGrowing, SyntheticMarantaChain) {

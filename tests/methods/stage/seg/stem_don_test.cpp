@@ -27,10 +27,10 @@ using tb::test::message_of;
 
 namespace tb::test {
 // The plant points (stem, petioles, leaves) of maranta-mvs sample 0, seed 1
-// (stage_leaf_regions_test.cpp).
+// (region_growing_test.cpp).
 const PointCloud& maranta_plant();
 // The real labelled maize scans, empty when the data root is absent
-// (stage_leaf_regions_test.cpp).
+// (region_growing_test.cpp).
 const std::vector<std::pair<std::string, PointCloud>>& real_maize();
 }  // namespace tb::test
 
@@ -207,24 +207,24 @@ TEST(StageStemDon, ErrorsNameTheStageAndTheValue) {
   const PointCloud c = plane_and_tube(1);
   std::vector<Vec3> few(c.points.begin(), c.points.begin() + 150);
   EXPECT_EQ(message_of([&] { (void)remove_stems_don(few); }),
-            "seg.stem_don: need at least min_cluster = 200 points (and 3 for a normal), got 150");
+            "need at least min_cluster = 200 points (and 3 for a normal), got 150");
   StemDonOptions bad;
   bad.threshold = 0;
   EXPECT_EQ(message_of([&] { (void)remove_stems_don(c.points, bad); }),
-            "seg.stem_don: threshold must lie in (0, 1], got 0");
+            "option threshold = 0 is outside its valid range (0, 1]");
   bad = {};
   bad.r2_factor = 1.0;
   EXPECT_EQ(message_of([&] { (void)remove_stems_don(c.points, bad); }),
-            "seg.stem_don: r2_factor must lie in (1, 100] (r2 > r1), got 1");
+            "option r2_factor = 1 is outside its valid range (1, 100]");
   std::vector<Vec3> same(300, Vec3(1, 2, 3));
   EXPECT_EQ(message_of([&] { (void)remove_stems_don(same); }),
-            "seg.stem_don: the average point distance is 0 m (coincident points?): no radius to work at");
+            "the average point distance is 0 m (coincident points?): no radius to work at");
   std::vector<Vec3> nan = few;
   nan.resize(300, Vec3::Zero());
   nan[17] = Vec3(0, std::nan(""), 0);
-  EXPECT_EQ(message_of([&] { (void)remove_stems_don(nan); }), "seg.stem_don: point 17 is not finite");
+  EXPECT_EQ(message_of([&] { (void)remove_stems_don(nan); }), "point 17 is not finite");
   EXPECT_EQ(message_of([&] { (void)difference_of_normals(c.points, 0.004, 0.002, true); }),
-            "seg.stem_don: the DoN radii must satisfy 0 < r1 < r2, got r1 = 0.004 m, r2 = 0.002 m");
+            "the DoN radii must satisfy 0 < r1 < r2, got r1 = 0.004 m, r2 = 0.002 m");
   // The stage checks settings before any work.
   Sample s;
   s.cloud = c;

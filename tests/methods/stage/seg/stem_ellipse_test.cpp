@@ -104,7 +104,7 @@ TEST(StageStemEllipse, Errors) {
   StemEllipseOptions o;
   o.section_radius = -1;
   EXPECT_EQ(message_of([&] { (void)stem_ellipse_segmentation(s.cloud.points, o, 1); }),
-            "seg.stem_ellipse: section_radius must lie in [0, 10] m, got -1");
+            "option section_radius = -1 is outside its valid range [0, 10]");
   StageCall call;
   call.settings = {{"inlier_distance", "0"}};
   EXPECT_NE(message_of([&] { (void)apply_stage(stage, s, call); }).find("inlier_distance"), std::string::npos);
