@@ -14,6 +14,7 @@
 #include "datasets/write.hpp"
 #include "harness/plots.hpp"
 #include "methods/stage.hpp"
+#include "methods/stage/common/view_alignment.hpp"
 #include "methods/stage/reg/icp.hpp"
 
 namespace tb {
@@ -76,7 +77,7 @@ RegisterSummary register_views(const RegisterOptions& o) {
   std::string& text = sum.text;
   // The region consecutive views are compared in: reg.icp's (or the axis
   // stage's) ICP region, as set.
-  TurntableRegion region = MultiViewIcpOptions{}.region;
+  TurntableRegion region = MultiViewIcpOptions{}.region();
   const auto& icp_set = o.settings.count("reg.icp") ? o.settings.at("reg.icp") : Settings{};
   const auto number = [&](const char* key, double fallback) {
     const auto it = icp_set.find(key);

@@ -11,6 +11,9 @@
 #include "methods/stage/filter/radius_outlier.hpp"
 #include "methods/stage/filter/statistical_outlier.hpp"
 #include "methods/stage/filter/voxel.hpp"
+#include "methods/stage/reg/icp.hpp"
+#include "methods/stage/reg/turntable.hpp"
+#include "methods/stage/reg/turntable_axis.hpp"
 #include "methods/stage/seg/corn_leaf_cut.hpp"
 #include "methods/stage/seg/overlap_curvature.hpp"
 #include "methods/stage/seg/pot_cone.hpp"
@@ -20,9 +23,6 @@
 #include "methods/stage/smooth/mls.hpp"
 
 namespace tb {
-
-// Transitional (issue 12): families not yet converted register from their own files.
-void register_registration_stages(StageCatalogue& catalogue);
 
 const StageCatalogue& builtin_stages() {
   static const StageCatalogue catalogue = [] {
@@ -34,7 +34,9 @@ const StageCatalogue& builtin_stages() {
     c.add(filter_radius_outlier_stage());
     c.add(filter_statistical_outlier_stage());
     c.add(filter_voxel_stage());
-    register_registration_stages(c);
+    c.add(reg_icp_stage());
+    c.add(reg_turntable_stage());
+    c.add(reg_turntable_axis_stage());
     c.add(seg_corn_leaf_cut_stage());
     c.add(seg_overlap_curvature_stage());
     c.add(seg_pot_cone_stage());

@@ -22,6 +22,8 @@
 #include <numbers>
 
 #include "core/random.hpp"
+#include "methods/stage/common/point_to_point_icp.hpp"
+#include "methods/stage/common/view_merge.hpp"
 #include "methods/stage/reg/icp.hpp"
 
 namespace {
@@ -157,7 +159,7 @@ void BM_views_icp_one_round(benchmark::State& state) {
   const Views& v = views(static_cast<std::size_t>(state.range(0)));
   tb::MultiViewIcpOptions o;
   o.rounds = 1;
-  o.region = {};  // every point
+  o.icp_radius = 0.0, o.icp_z_min = -1e3, o.icp_z_max = 1e3;  // every point
   for (auto _ : state) benchmark::DoNotOptimize(tb::register_views_icp(v.views, v.poses, o).poses.size());
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * state.range(0));
 }
