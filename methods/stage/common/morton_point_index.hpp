@@ -1,7 +1,7 @@
 // The spatial index of the stages whose every point queries its
 // neighbourhood: tb::PointIndex over a copy of the points ordered along a
 // Morton (Z-order) curve, so that neighbouring queries touch neighbouring
-// memory (3x faster kNN at 1M points, methods/common/graph.hpp). Positions
+// memory (performance.md: kNN on Morton-sorted points). Positions
 // are in the sorted order; `order()[pos]` is the input index of position
 // pos. Built the same way from the same points, so its results are
 // deterministic; queries are const and safe to run concurrently.
@@ -37,8 +37,9 @@ class MortonPointIndex {
   std::size_t knn(const Vec3& query, std::size_t k, std::uint32_t* positions, double* squared_distances) const {
     return index_.knn(query, k, positions, squared_distances);
   }
-  // Every point within the radius (nanoflann's radius search), in the
-  // tree's fixed traversal order, not sorted: (position, squared distance).
+  // Every point strictly closer than sqrt(radius_sq) (nanoflann's radius
+  // search), in the tree's fixed traversal order, not sorted: (position,
+  // squared distance).
   void within(const Vec3& query, double radius_sq, std::vector<Neighbour>& out) const {
     index_.within(query, radius_sq, out, false);
   }

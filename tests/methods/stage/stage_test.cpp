@@ -29,14 +29,15 @@ struct KeepAboveOptions {
 
 // Keeps the points above z, reports how many it removed.
 Stage keep_above(const std::string& id) {
-  return make_stage<KeepAboveOptions>({.id = id, .citation = {"test", "none"}, .summary = "keeps points above z"},
-                                      [](Sample& sample, const KeepAboveOptions& o, StageReport& report) {
-                                        PointCloud kept;
-                                        for (const auto& p : sample.cloud.points)
-                                          if (p.z() > o.z) kept.points.push_back(p);
-                                        report.values["removed"] = static_cast<double>(sample.cloud.size() - kept.size());
-                                        sample.cloud = std::move(kept);
-                                      });
+  return make_stage<KeepAboveOptions>(
+      {.id = id, .citation = {"test", "none"}, .summary = "keeps points above z"},
+      [](Sample& sample, const KeepAboveOptions& o, StageReport& report) {
+        PointCloud kept;
+        for (const auto& p : sample.cloud.points)
+          if (p.z() > o.z) kept.points.push_back(p);
+        report.values["removed"] = static_cast<double>(sample.cloud.size() - kept.size());
+        sample.cloud = std::move(kept);
+      });
 }
 
 }  // namespace

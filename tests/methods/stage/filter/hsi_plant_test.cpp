@@ -289,7 +289,8 @@ TEST(StageHsi, ErrorsNameTheStageAndTheValue) {
             "option smooth_radius = -1 is outside its valid range [0, 0.1]");
   o = {};
   o.plant_min_intensity = 2;
-  EXPECT_NE(message_of([&] { (void)hsi_plant_split(c, o); }).find("option plant_min_intensity = 2 "), std::string::npos);
+  EXPECT_NE(message_of([&] { (void)hsi_plant_split(c, o); }).find("option plant_min_intensity = 2 "),
+            std::string::npos);
 }
 
 // Table 1's indices on synthetic scans, plant model and non-plant model, by
