@@ -1,7 +1,7 @@
 // Multi-view scans on disk, read into the Sample's raw views (core/sample.hpp
 // ScanView: each view's cloud in its camera frame, the pose the rig reported,
 // camera -> turntable frame, and the true pose where known), for the
-// registration stages (methods/stage/registration.hpp). Two layouts of a
+// registration stages (methods/stage/common/view_merge.hpp). Two layouts of a
 // views directory, told apart by the file they hold:
 //
 // 1. poses.csv: what `traitbench synth --write-views` writes (harness/synth.hpp)

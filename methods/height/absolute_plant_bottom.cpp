@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "core/error.hpp"
-#include "methods/stage/pot_cone.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
 
 namespace tb {
 

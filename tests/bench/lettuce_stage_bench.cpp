@@ -30,8 +30,8 @@
 #include "methods/height/absolute_plant_bottom.hpp"
 #include "methods/height/absolute_soil.hpp"
 #include "methods/height/relative.hpp"
-#include "methods/stage/lettuce_hsi.hpp"
-#include "methods/stage/pot_cone.hpp"
+#include "methods/stage/filter/hsi_plant.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
 #include "synthetic/presets.hpp"
 
 namespace {

@@ -30,8 +30,9 @@
 
 #include "core/random.hpp"
 #include "methods/common/graph.hpp"
-#include "methods/stage/leaf_regions.hpp"
-#include "methods/stage/stem_don.hpp"
+#include "methods/stage/seg/overlap_curvature.hpp"
+#include "methods/stage/seg/region_growing.hpp"
+#include "methods/stage/seg/stem_don.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// The cleanup and smoothing stages (methods/stage/filters.hpp, mls.hpp,
+// The cleanup and smoothing stages (methods/stage/filter/voxel.hpp, mls.hpp,
 // mie.hpp) at 10k, 100k and 1M points, each beside PCL's equivalent in the
 // same run (performance.md's cloud: an elliptic leaf 12 x 6 cm bent on a
 // 10 cm arc, 0.5 mm noise, points in random order; plus 1 % outliers in a box
@@ -33,9 +33,12 @@
 #include <map>
 
 #include "core/random.hpp"
-#include "methods/stage/filters.hpp"
-#include "methods/stage/mie.hpp"
-#include "methods/stage/mls.hpp"
+#include "methods/stage/common/morton_point_index.hpp"
+#include "methods/stage/filter/mie.hpp"
+#include "methods/stage/filter/radius_outlier.hpp"
+#include "methods/stage/filter/statistical_outlier.hpp"
+#include "methods/stage/filter/voxel.hpp"
+#include "methods/stage/smooth/mls.hpp"
 
 namespace {
 
@@ -90,7 +93,7 @@ std::size_t size_of(const benchmark::State& state) { return static_cast<std::siz
 void BM_knn_floor(benchmark::State& state) {
   const auto& c = leaf(size_of(state)).cloud;
   for (auto _ : state) {
-    const tb::stage_internal::SpatialIndex index(c.points);
+    const tb::MortonPointIndex index(c.points, 16);
     std::vector<double> out(c.size());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, c.size(), 1024), [&](const auto& r) {
       std::uint32_t pos[11];

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "methods/common/potted_plant.hpp"
-#include "methods/stage/pot_cone.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
 #include "support/errors.hpp"
 
 using namespace tb;

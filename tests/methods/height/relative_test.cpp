@@ -8,7 +8,7 @@
 #include "harness/run.hpp"
 #include "methods/height/relative.hpp"
 #include "methods/method.hpp"
-#include "methods/stage/pot_cone.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
 #include "support/errors.hpp"
 
 using namespace tb;

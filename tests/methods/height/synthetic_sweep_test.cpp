@@ -13,8 +13,8 @@
 #include "methods/height/relative.hpp"
 #include "methods/method.hpp"
 #include "methods/stage.hpp"
-#include "methods/stage/lettuce_hsi.hpp"
-#include "methods/stage/pot_cone.hpp"
+#include "methods/stage/filter/hsi_plant.hpp"
+#include "methods/stage/seg/pot_cone.hpp"
 #include "support/corn_plants.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/scene.hpp"
@@ -22,7 +22,7 @@
 using namespace tb;
 
 namespace tb::test {
-const SyntheticSample& lettuce_scan(int index);  // stage_hsi_test.cpp
+const SyntheticSample& lettuce_scan(int index);  // tests/methods/stage/filter/hsi_plant_test.cpp
 }
 
 namespace {
