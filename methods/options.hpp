@@ -193,25 +193,4 @@ struct NoOptions {
   }
 };
 
-// Transitional (issue 12): the hand-written binder of the methods not yet
-// converted to an OptionTable. Removed with the last of them.
-template <class Opts>
-class OptionBinder {
- public:
-  template <class Field>
-  OptionBinder& option(std::string key, Field Opts::*field, double min, double max, std::string unit,
-                       std::string meaning, std::string source) {
-    table_.option(std::move(key), field, Range::closed(min, max), std::move(unit), std::move(meaning),
-                  std::move(source));
-    return *this;
-  }
-  [[nodiscard]] const std::vector<OptionSpec>& specs() const noexcept { return table_.specs(); }
-  [[nodiscard]] Opts apply(const std::string& /*method: the harness names it*/, const Settings& settings) const {
-    return table_.apply(settings);
-  }
-
- private:
-  OptionTable<Opts> table_;
-};
-
 }  // namespace tb

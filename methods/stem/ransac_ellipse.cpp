@@ -176,19 +176,6 @@ RansacEllipseResult ransac_ellipse_2d(std::span<const Eigen::Vector2d> section, 
   return r;
 }
 
-// Transitional (issue 12): seg.stem_ellipse's wording of its range check.
-void check_ransac_ellipse(const RansacEllipseOptions& o, const char* who) {
-  if (!(o.section_height >= 0.0 && o.section_height <= 10.0))
-    fail(fmt::format("{}: section_height must lie in [0, 10] m, got {}", who, o.section_height));
-  if (!(o.section_half_thickness >= 1e-5 && o.section_half_thickness <= 1.0))
-    fail(fmt::format("{}: section_half_thickness must lie in [1e-5, 1] m, got {}", who, o.section_half_thickness));
-  if (!(o.inlier_distance > 0.0 && o.inlier_distance <= 1.0))
-    fail(fmt::format("{}: inlier_distance must lie in (0, 1] m, got {}", who, o.inlier_distance));
-  if (o.max_fits < 1) fail(fmt::format("{}: max_fits must be >= 1, got {}", who, o.max_fits));
-  if (!(o.section_radius >= 0.0 && o.section_radius <= 10.0))
-    fail(fmt::format("{}: section_radius must lie in [0, 10] m, got {}", who, o.section_radius));
-}
-
 StalkSection stalk_section(std::span<const Vec3> points, const StalkEllipseOptions& o, const char* who) {
   StalkSection s;
   s.z = lowest_z(points) + o.section_height;

@@ -80,11 +80,6 @@ struct RansacEllipseResult {
   double section_z = 0.0;       // m
 };
 
-// Transitional (issue 12): seg.stem_ellipse's range check of the options it
-// hands to the fit, with its own wording; throws tb::Error naming `who`.
-// Goes when seg.stem_ellipse include()s StalkEllipseOptions::table().
-void check_ransac_ellipse(const RansacEllipseOptions& options, const char* who);
-
 // The stalk's cross-section: the (x, y) of the points within
 // section_half_thickness of section_height above the lowest point (and
 // within section_radius of the z axis when it is > 0), at height z.

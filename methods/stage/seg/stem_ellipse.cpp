@@ -16,21 +16,7 @@ constexpr const char* kId = "seg.stem_ellipse";
 }  // namespace
 
 const OptionTable<StemEllipseOptions>& StemEllipseOptions::table() {
-  using O = StemEllipseOptions;
-  static const auto t =
-      OptionTable<O>()
-          .option("section_height", &O::section_height, Range::closed(0, 10), "m",
-                  "height of the stalk section above the plant's lowest point", "ours: as stem.ransac_ellipse")
-          .option("section_half_thickness", &O::section_half_thickness, Range::closed(1e-5, 1), "m",
-                  "half the thickness of the stalk section", "ours: as stem.ransac_ellipse")
-          .option("inlier_distance", &O::inlier_distance, Range::open_closed(0, 1), "m",
-                  "a point this close to the ellipse is a standard point; the stem is the ellipse grown by it",
-                  "ours: corn-kinect's 'set threshold' is not printed")
-          .option("max_fits", &O::max_fits, Range::closed(1, 1e7), "count",
-                  "most six-point groups (the paper: all n / 6)", "ours: as stem.ransac_ellipse")
-          .option("section_radius", &O::section_radius, Range::closed(0, 10), "m",
-                  "section points this close to the z axis (the stalk's line); 0 = all",
-                  "ours: corn-kinect moves the stalk onto z; keeps drooping leaf tips out of the fit");
+  static const auto t = OptionTable<StemEllipseOptions>().include(StalkEllipseOptions::table());
   return t;
 }
 

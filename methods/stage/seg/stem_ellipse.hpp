@@ -37,21 +37,16 @@
 
 namespace tb {
 
-struct StemEllipseOptions {
-  // As stem.ransac_ellipse's (RansacEllipseOptions), all ours.
-  double section_height = 0.02;           // m above the lowest point
-  double section_half_thickness = 0.005;  // m
-  double inlier_distance = 0.002;         // m
-  int max_fits = 2000;
-  double section_radius = 0.05;  // m, section points this close to the z axis; 0 = all
+// stem.ransac_ellipse's section and fit options (one declaration, its
+// table included), with the section kept within 0.05 m of the stalk's line
+// (ours: corn-kinect moves the stalk onto z; keeps drooping leaf tips out
+// of the fit). The stem is the fitted ellipse grown by inlier_distance.
+struct StemEllipseOptions : StalkEllipseOptions {
+  StemEllipseOptions() { section_radius = 0.05; }
   [[nodiscard]] static const OptionTable<StemEllipseOptions>& table();
   [[nodiscard]] RansacEllipseOptions fit() const {
     RansacEllipseOptions f;
-    f.section_height = section_height;
-    f.section_half_thickness = section_half_thickness;
-    f.inlier_distance = inlier_distance;
-    f.max_fits = max_fits;
-    f.section_radius = section_radius;
+    static_cast<StalkEllipseOptions&>(f) = *this;
     return f;
   }
 };
