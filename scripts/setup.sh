@@ -31,6 +31,10 @@ packages=(
   libpcl-dev libcgal-dev libopenmesh-dev libopencv-dev libembree-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+# Only for --test: the tests' own tools (tests/cluster/slurm_test.sh starts a
+# single-node Slurm; it skips without them).
+test_packages=(slurm-wlm munge)
+[ "$mode" != --test ] || packages+=("${test_packages[@]}")
 
 missing=()
 for p in "${packages[@]}"; do

@@ -30,3 +30,11 @@ add_test(NAME accuracy_baseline
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_baseline.sh $<TARGET_FILE:traitbench>
                  ${PROJECT_SOURCE_DIR}/results/baselines/builtin)
 set_tests_properties(accuracy_baseline PROPERTIES TIMEOUT 600)
+
+# The cluster path under a real scheduler: a single-node Slurm on localhost
+# runs scripts/slurm/submit.sh over a small dataset (tests/cluster/slurm_test.sh).
+# Skipped when slurm-wlm or munge is missing (setup.sh --test installs them).
+add_test(NAME slurm_cluster
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:traitbench>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_cluster PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
