@@ -17,7 +17,7 @@ export PATH="$PATH:/usr/sbin:/sbin"
 skip() { echo "SKIP: $*"; exit 77; }
 
 missing=()
-for c in munged slurmctld slurmd sbatch scontrol sinfo; do
+for c in munged slurmctld slurmd sbatch scontrol sinfo squeue scancel; do
   command -v "$c" >/dev/null || missing+=("$c")
 done
 [ ${#missing[@]} -eq 0 ] ||
@@ -67,6 +67,8 @@ for old in "$base"/traitbench-slurm.*; do
   if [ "$owner" -gt 0 ] 2>/dev/null && grep -qa slurm_test "/proc/$owner/cmdline" 2>/dev/null; then
     continue
   fi
+  # No owner yet: maybe a concurrent run between its mktemp and its echo.
+  [ -f "$old/owner" ] || [ -z "$(find "$old" -maxdepth 0 -mmin -1)" ] || continue
   echo "removing the leftovers of an earlier run: $old"
   stop_all "$old"
   rm -rf "$old"
@@ -146,7 +148,7 @@ SlurmdLogFile=$tmp/log/slurmd.log
 SlurmctldDebug=info
 SlurmdDebug=info
 TmpFS=$tmp/tmpfs
-MailProg=/bin/true
+MailProg=/bin/true   # no mail here (the default, /bin/mail, is not installed)
 # No cgroups in a container (and no need for them here): processes are
 # tracked through their parent pids, tasks are not confined, no accounting.
 ProctrackType=proctrack/linuxproc
@@ -162,7 +164,7 @@ SlurmdParameters=config_overrides
 ReturnToService=2
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
-SchedulerType=sched/builtin
+SchedulerType=sched/builtin   # plain FIFO: nothing to backfill
 NodeName=tb1 NodeAddr=127.0.0.1 NodeHostname=$host CPUs=2 State=UNKNOWN
 PartitionName=tb Nodes=tb1 Default=YES MaxTime=10 State=UP
 EOF
