@@ -65,6 +65,10 @@ add_subdirectory(datasets)
 add_subdirectory(methods)
 add_subdirectory(synthetic)
 add_subdirectory(harness)
+# report.html's chart library, compiled in (third_party/vega/README.md). Linked
+# here rather than in harness/CMakeLists.txt, which only globs its sources.
+add_subdirectory(third_party/vega)
+target_link_libraries(tb_harness PRIVATE tb_vega)
 
 if(TRAITBENCH_BUILD_TESTS)
   enable_testing()
