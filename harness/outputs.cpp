@@ -11,6 +11,7 @@
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "harness/plots.hpp"
+#include "harness/report_html.hpp"
 
 namespace tb {
 namespace {
@@ -326,6 +327,9 @@ std::vector<SummaryRow> write_run_outputs(const fs::path& out, const RunResult& 
   files.emplace_back("summary.csv", summary_csv(summary));
   files.emplace_back("summary.json", summary_json(run, summary, by_group, fits, ctx));
   files.emplace_back("report.md", report_md(run, summary, by_group, fits, ctx, plots));
+  files.emplace_back("report.html", report_html(run, summary,
+                                                {.title = ctx.title, .command_line = ctx.command_line,
+                                                 .seed = run.seed, .bootstrap_resamples = ctx.bootstrap.resamples}));
   for (const auto& f : ctx.extra_files) files.push_back(f);
 
   std::error_code ec;

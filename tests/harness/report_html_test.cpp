@@ -257,6 +257,17 @@ TEST(ReportHtml, FailuresAreGroupedByMethodAndReason) {
   EXPECT_LT(page.find("id=\"failures\""), page.find("id=\"trait-leaf_length\""));
 }
 
+TEST(ReportHtml, WrittenBesideTheOtherOutputs) {
+  const tb::test::TempDir dir;
+  const auto run = small_run();
+  ReportContext ctx;
+  ctx.bootstrap.resamples = 20;
+  (void)write_run_outputs(dir.path(), run, ctx);
+  const auto page = tb::test::read_file(dir.path() / "report.html");
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(page.find("(20 resamples of the samples)"), std::string::npos);
+}
+
 // ---------------------------------------------------------------------------
 // In a real browser. Chromium headless, offline: no proxy that answers, no
 // name that resolves, no background traffic; the net log says what was
