@@ -31,6 +31,9 @@ packages=(
   libpcl-dev libcgal-dev libopenmesh-dev libopencv-dev libembree-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
+# The test suite also draws report.html in headless Chromium
+# (tests/harness/report_html_test.cpp; skipped without it).
+if [ "$mode" = --test ]; then packages+=(chromium); fi
 
 missing=()
 for p in "${packages[@]}"; do
