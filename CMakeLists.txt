@@ -64,6 +64,8 @@ add_subdirectory(core)
 add_subdirectory(datasets)
 add_subdirectory(methods)
 add_subdirectory(synthetic)
+# report.html's chart library, compiled in (third_party/vega/README.md).
+add_subdirectory(third_party/vega)
 add_subdirectory(harness)
 
 if(TRAITBENCH_BUILD_TESTS)

@@ -5,6 +5,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "harness/report_html.hpp"
 
 namespace tb {
 
@@ -26,6 +27,9 @@ std::vector<SummaryRow> write_run_outputs(const fs::path& out, const RunResult& 
   files.emplace_back("summary.csv", summary_csv(summary));
   files.emplace_back("summary.json", summary_json(run, summary, by_group, fits, ctx));
   files.emplace_back("report.md", report_md(run, summary, by_group, fits, ctx, plots));
+  files.emplace_back("report.html", report_html(run, summary,
+                                                {.title = ctx.title, .command_line = ctx.command_line,
+                                                 .seed = run.seed, .bootstrap_resamples = ctx.bootstrap.resamples}));
   files.emplace_back("run.json", run_json(run, ctx.provenance, ctx.command_line, ctx.bootstrap.resamples));
   for (const auto& f : ctx.extra_files) files.push_back(f);
 

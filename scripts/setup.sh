@@ -32,8 +32,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 # Only for --test: the tests' own tools (tests/cluster/slurm_test.sh starts a
-# single-node Slurm; it skips without them).
-test_packages=(slurm-wlm munge)
+# single-node Slurm; tests/harness/report_html_test.cpp draws report.html in
+# headless Chromium; each skips without them).
+test_packages=(slurm-wlm munge chromium)
 [ "$mode" != --test ] || packages+=("${test_packages[@]}")
 
 missing=()
