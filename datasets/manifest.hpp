@@ -81,8 +81,8 @@ struct ManifestEntry {
   std::string relative_path;     // geometry file, relative to the folder
   LengthUnit unit = LengthUnit::Metre;
   std::optional<int> label;
-  std::string true_mesh;         // the sample's true mesh, relative to the folder; empty: none
-  std::string views;             // the sample's views directory (datasets/views.hpp), relative to the folder; empty: none
+  std::string true_mesh = {};    // the sample's true mesh, relative to the folder; empty: none
+  std::string views = {};        // the sample's views directory (datasets/views.hpp), relative to the folder; empty: none
 };
 void write_manifest(const std::filesystem::path& dir, const std::vector<ManifestEntry>& entries);
 

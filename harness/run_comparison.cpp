@@ -6,6 +6,7 @@
 #include <cstring>
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -307,6 +308,7 @@ std::string comparison_text(const RunComparison& cmp) {
                    [&](const ComparisonRow* a, const ComparisonRow* b) { return rank(a->verdict) < rank(b->verdict); });
   std::string s;
   for (const auto& n : cmp.notes) s += "note: " + n + "\n";
+  std::set<std::vector<std::string>> truth_lines_done;
   for (const auto* r : shown_rows) {
     if (r->metric == "seconds") {
       s += fmt::format("{:<13} {} seconds per sample: median {} s -> {} s ({}x, Wilcoxon p {}, n {})\n", r->verdict,
@@ -316,12 +318,24 @@ std::string comparison_text(const RunComparison& cmp) {
     }
     const Trait t = parse_trait(r->trait);
     const Shown u = shown(t);
-    s += fmt::format("{:<13} {} {}", r->verdict, r->method, r->trait);
     if (r->verdict == "truth_changed") {
-      s += fmt::format(": the truth of {} sample(s) differs ({}{}): the runs did not score the same samples\n",
-                       r->truth_changed.size(), r->truth_changed.front(), r->truth_changed.size() > 1 ? ", ..." : "");
+      // One line per set of samples whose truth differs: a changed dataset
+      // is one finding, not one per method and trait.
+      if (!truth_lines_done.insert(r->truth_changed).second) continue;
+      std::vector<std::string> pairs;
+      for (const auto* o : shown_rows)
+        if (o->verdict == "truth_changed" && o->truth_changed == r->truth_changed) pairs.push_back(o->method + " " + o->trait);
+      std::string ids;
+      for (std::size_t i = 0; i < std::min<std::size_t>(r->truth_changed.size(), 3); ++i)
+        ids += (i ? ", " : "") + r->truth_changed[i];
+      if (r->truth_changed.size() > 3) ids += fmt::format(" and {} more", r->truth_changed.size() - 3);
+      s += fmt::format("{:<13} {}: the truth of {} sample(s) differs ({}): the runs did not score the same samples, so "
+                       "nothing is judged\n",
+                       r->verdict, pairs.size() == 1 ? pairs.front() : fmt::format("{} method x trait ({})", pairs.size(), fmt::join(pairs, ", ")),
+                       r->truth_changed.size(), ids);
       continue;
     }
+    s += fmt::format("{:<13} {} {}", r->verdict, r->method, r->trait);
     s += fmt::format(": mean |error| {} -> {} {} (change {} [{}, {}], tolerance {} {}; n {}, {} clusters, Wilcoxon p {})",
                      format_significant(r->baseline * u.per_si, 4), format_significant(r->current * u.per_si, 4), u.unit,
                      format_significant(r->delta * u.per_si, 3), format_significant(r->ci_low * u.per_si, 3),

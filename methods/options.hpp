@@ -5,7 +5,7 @@
 // paper's section, or "ours: <why>"). Everything else is generated from that
 // table: `--set key=value` parsing and range checks, the check of a struct a
 // C++ caller filled in, `traitbench list methods --options` and
-// docs/methods.md.
+// docs/catalogue.md (`traitbench list docs`).
 //
 //   struct FooOptions {
 //     int neighbours = 150;

@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "support/cli.hpp"
 #include "support/paths.hpp"
 #include "support/shared_data.hpp"
 #include "support/temp_dir.hpp"
@@ -22,26 +23,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = tb::test::CliResult;
+using tb::test::run_cli;
 
 fs::path scratch() { return tb::test::process_scratch().path(); }
 
 std::string slurp(const fs::path& p) { return tb::test::read_file(p); }
-
-Result run_cli(const std::string& args, const fs::path& cwd = scratch()) {
-  const auto out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd = "cd '" + cwd.string() + "' && timeout 120 '" + std::string(tb::test::traitbench_binary()) + "' " + args + " >'" +
-                          out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
 
 fs::path write(const std::string& name, const std::string& content) {
   const auto p = scratch() / name;
@@ -379,7 +366,7 @@ TEST(Cli, NamesThatAreNotUtf8StillGiveCompleteOutputs) {
   const auto out = scratch() / "latin1_out";
   const auto r = run_cli(fmt_args("run --dataset {} --methods lw.pca_box --out {} --bootstrap 20", dir.string(), out.string()));
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NO_THROW((void)nlohmann::json::parse(slurp(out / "summary.json")));
+  EXPECT_TRUE(nlohmann::json::accept(slurp(out / "summary.json")));
   EXPECT_NE(slurp(out / "report.md").find("latin1"), std::string::npos);
   const auto odd = write("l\xe9" "af.xyz", grid_leaf_mm());
   const auto m = run_cli("measure --method lw.pca_box '" + odd.string() + "'");

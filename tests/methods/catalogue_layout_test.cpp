@@ -66,7 +66,9 @@ TEST(CatalogueLayout, SharedHelpersSayWhatTheyDo) {
   const fs::path root = tb::test::repository_root();
   const std::regex vague(R"re(_(support|common|methods|stages|misc|utils?|helpers?)\.(hpp|cpp)$)re");
   for (const auto& e : fs::recursive_directory_iterator(root / "methods"))
-    if (e.is_regular_file()) EXPECT_FALSE(std::regex_search(e.path().filename().string(), vague)) << e.path();
+    if (e.is_regular_file()) {
+      EXPECT_FALSE(std::regex_search(e.path().filename().string(), vague)) << e.path();
+    }
 }
 
 TEST(CatalogueLayout, LayeringHasNoBackEdge) {
