@@ -2,7 +2,9 @@ include(GoogleTest)
 # One test binary, tests mirroring the source folders (tests/<folder>/<name>_test.cpp).
 file(GLOB_RECURSE TB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER TB_TEST_SOURCES EXCLUDE REGEX "/(bench|fuzz)/")
-add_executable(tb_tests ${TB_TEST_SOURCES} support/paths.cpp)
+# Fixtures several test files share: tests/support/*.cpp.
+file(GLOB TB_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(tb_tests ${TB_TEST_SOURCES} ${TB_TEST_SUPPORT})
 target_link_libraries(tb_tests PRIVATE tb_harness tb_warnings GTest::gtest_main fmt::fmt
   nlohmann_json::nlohmann_json tb_pcl)
 # The CLI tests run the real binary.

@@ -170,8 +170,8 @@ double median_neighbour_spacing(std::span<const Vec3> points, const PcaFrame& fr
   };
 
   // Only the cells around the queries are filled, in sequential passes over
-  // the points: a full grid of a million points in random order costs its
-  // random writes (about 100 ms here), this a fraction of that. A round
+  // the points: a full grid of a million points in random order costs one
+  // random write per point, this a fraction of that. A round
   // searches R rings of cells and settles a query whose nearest distinct
   // neighbour is within R cells (nothing beyond ring R is nearer); rounds
   // R = 1 (two mean spacings: all but ~1e-5 of queries on a noise-free

@@ -1,6 +1,5 @@
 // Fixtures the corn stem, leaf-cut, height and angle tests share (defined
-// in tests/methods/stem/slice_ellipse_test.cpp and, the leaf ones, in
-// tests/methods/angle/ransac_plane_test.cpp).
+// in corn_plants.cpp beside this file).
 #pragma once
 
 #include <Eigen/Core>

@@ -21,41 +21,6 @@
 using namespace tb;
 using tb::test::message_of;
 
-// The shared leaf fixtures (support/corn_plants.hpp).
-namespace tb::test {
-
-std::vector<Vec3> leaf_strip(double angle_deg, double z0, double s0, double s1, double half_width, double step) {
-  const double a = angle_deg * std::numbers::pi / 180.0;
-  const Vec3 t(std::sin(a), 0.0, std::cos(a)), w = Vec3::UnitY();
-  std::vector<Vec3> out;
-  for (double s = s0; s <= s1 + 1e-12; s += step)
-    for (double v = -half_width; v <= half_width + 1e-12; v += step) out.push_back(Vec3(0, 0, z0) + s * t + v * w);
-  return out;
-}
-
-std::vector<CornLeaf> corn_leaves(const CornPlant& p) {
-  std::vector<std::size_t> stem;
-  for (std::size_t i = 0; i < p.plant.size(); ++i)
-    if (p.plant.labels[i] == organ::stem) stem.push_back(i);
-  std::vector<CornLeaf> out;
-  for (std::size_t k = 0; k < p.sample.model.leaves.size(); ++k) {
-    const auto truth = p.sample.model.leaves[k].truth.find(Trait::LeafAngle);
-    if (truth == p.sample.model.leaves[k].truth.end()) continue;
-    std::vector<std::size_t> idx;
-    for (std::size_t i = 0; i < p.plant.size(); ++i)
-      if (p.plant.labels[i] == organ::leaf(static_cast<int>(k) + 1)) idx.push_back(i);
-    CornLeaf leaf;
-    leaf.sample.cloud = p.plant.subset(idx);
-    leaf.sample.parts[kPartStem] = p.plant.subset(stem);
-    leaf.index = k;
-    leaf.truth = truth->second;
-    out.push_back(std::move(leaf));
-  }
-  return out;
-}
-
-}  // namespace tb::test
-
 using tb::test::leaf_strip;
 
 namespace {

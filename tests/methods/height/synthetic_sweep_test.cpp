@@ -18,12 +18,9 @@
 #include "support/corn_plants.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/scene.hpp"
+#include "support/lettuce_scans.hpp"
 
 using namespace tb;
-
-namespace tb::test {
-const SyntheticSample& lettuce_scan(int index);  // tests/methods/stage/filter/hsi_plant_test.cpp
-}
 
 namespace {
 

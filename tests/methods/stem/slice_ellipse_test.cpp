@@ -22,44 +22,6 @@
 using namespace tb;
 using tb::test::message_of;
 
-// The shared corn fixtures (support/corn_plants.hpp).
-namespace tb::test {
-
-const CornPlant& corn_plant(const std::string& preset, int index, SensorKind sensor, double density) {
-  static std::map<std::tuple<std::string, int, int, double>, CornPlant> cache;
-  const auto key = std::make_tuple(preset, index, static_cast<int>(sensor), density);
-  auto it = cache.find(key);
-  if (it != cache.end()) return it->second;
-  SampleOptions o;
-  o.sensor = sensor;
-  o.ideal_density = density;
-  CornPlant p{make_sample(find_preset(preset), index, 1, o), {}};
-  std::vector<std::size_t> keep;
-  for (std::size_t i = 0; i < p.sample.scan.size(); ++i) {
-    const int l = p.sample.scan.labels[i];
-    if (l == organ::stem || organ::is_leaf(l) || l == organ::petiole) keep.push_back(i);
-  }
-  p.plant = p.sample.scan.subset(keep);
-  return cache.emplace(key, std::move(p)).first->second;
-}
-
-std::vector<Vec3> elliptic_cylinder(double a, double b, double angle, Eigen::Vector2d centre, double z0, double z1,
-                                    double dz, int around, double noise, std::uint64_t seed) {
-  std::vector<Vec3> out;
-  Rng rng(seed);
-  const double c = std::cos(angle), s = std::sin(angle);
-  for (double z = z0; z <= z1 + 1e-12; z += dz)
-    for (int k = 0; k < around; ++k) {
-      const double t = 2 * std::numbers::pi * (k + 0.5 * (static_cast<int>(std::lround(z / dz)) % 2)) / around;
-      const double u = a * std::cos(t), v = b * std::sin(t);
-      Vec3 p(centre.x() + c * u - s * v, centre.y() + s * u + c * v, z);
-      if (noise > 0) p += noise * Vec3(rng.normal(), rng.normal(), rng.normal());
-      out.push_back(p);
-    }
-  return out;
-}
-
-}  // namespace tb::test
 
 using tb::test::elliptic_cylinder;
 

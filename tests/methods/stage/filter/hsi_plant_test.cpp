@@ -29,6 +29,7 @@
 #include "support/errors.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/scene.hpp"
+#include "support/lettuce_scans.hpp"
 
 using namespace tb;
 using tb::test::message_of;
@@ -81,18 +82,6 @@ ColourClass label_class(int l) {
 
 }  // namespace
 
-namespace tb::test {
-// Sample `index` of the lettuce-kinect preset, seed 1, made once for every
-// test of the stages and heights (a scan costs 2-4 s); declared where used.
-const SyntheticSample& lettuce_scan(int index) {
-  static std::map<int, SyntheticSample> cache;
-  static std::mutex lock;
-  const std::lock_guard<std::mutex> guard(lock);
-  auto it = cache.find(index);
-  if (it == cache.end()) it = cache.emplace(index, make_sample(find_preset("lettuce-kinect"), index, 1)).first;
-  return it->second;
-}
-}  // namespace tb::test
 
 TEST(StageHsi, ConversionMatchesTheArccosForm) {
   auto expect = [](Rgb c, double h, double s, double i) {

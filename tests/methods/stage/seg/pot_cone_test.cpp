@@ -31,6 +31,7 @@
 #include "synthetic/plant_parts.hpp"
 #include "synthetic/presets.hpp"
 #include "synthetic/scene.hpp"
+#include "support/lettuce_scans.hpp"
 
 using namespace tb;
 using tb::test::message_of;
@@ -114,10 +115,6 @@ bool inside_by_axis(const PotCone& c, const Vec3& q) {
 bool is_plant_label(int l) { return l == organ::stem || l == organ::petiole || organ::is_leaf(l); }
 
 }  // namespace
-
-namespace tb::test {
-const SyntheticSample& lettuce_scan(int index);  // filter/hsi_plant_test.cpp
-}
 
 TEST(StagePotCone, ConstructedPotGivesExactConeAndSegmentation) {
   const ConstructedPot pot;
