@@ -1,7 +1,8 @@
-// The leaf area and perimeter methods (area.gpt_mesh, perimeter.boundary_edges,
-// area.projection_2d, area.facet_delaunay, area.boundary_polygon) at 10k,
-// 100k and 1M points, each beside the PCL, CGAL or naive computation it
-// should be compared with, measured in the same run:
+// What the leaf area and perimeter methods (area.gpt_mesh,
+// perimeter.boundary_edges, area.projection_2d, area.facet_delaunay,
+// area.boundary_polygon; themselves timed as catalogue/<id> in
+// catalogue_bench.cpp on the same leaf) should be compared with, at 10k, 100k
+// and 1M points; run both in one invocation to compare:
 //   gpt_mesh         PCL's NormalEstimation (k 20) + GreedyProjection on the
 //                    raw cloud (no down-sampling or smoothing; radius 10
 //                    spacings, mu 5, 100 neighbours): what the method does
@@ -15,9 +16,8 @@
 //                    PCA-projected points with its area sum: the floor of a
 //                    method whose per-facet Delaunay is its last step; and
 //                    a 50k-point leaf (the paper: 11.4 s per leaf)
-//   boundary_polygon lw.boundary_polygon (the same computation under its own
-//                    id) and the PCA frame every polygon pays for
-// Bent leaf (R = 0.2 m), 0.5 mm noise, 20 x 8 cm, as in lw_plane_bench.cpp.
+//   boundary_polygon the PCA frame every polygon pays for
+// The shared bench leaf (tests/support/bench_samples.hpp).
 #include <benchmark/benchmark.h>
 
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -42,27 +42,15 @@
 #include "methods/area/projection_2d.hpp"
 #include "methods/common/pca.hpp"
 #include "methods/lw/boundary_polygon.hpp"
-#include "synthetic/analytic_leaf.hpp"
+#include "support/bench_samples.hpp"
 
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-const tb::Sample& leaf(std::size_t n) {
-  static std::map<std::size_t, tb::Sample> cache;
-  auto it = cache.find(n);
-  if (it == cache.end()) {
-    tb::EllipseLeafSpec spec;
-    spec.semi_length = 0.1;
-    spec.semi_width = 0.04;
-    spec.bend_radius = 0.2;
-    spec.inclination_deg = 35;
-    spec.noise_sd = 0.0005;
-    spec.points = n;
-    it = cache.emplace(n, tb::make_ellipse_leaf(spec, "bench")).first;
-  }
-  return it->second;
-}
+// The shared bench leaf (tests/support/bench_samples.hpp): 20 x 8 cm, bent
+// onto R = 0.2 m, 35 deg, 0.5 mm noise.
+const tb::Sample& leaf(std::size_t n) { return tb::test::bench_leaf(n); }
 
 const tb::PointCloud& cloud_of(const benchmark::State& state) {
   return leaf(static_cast<std::size_t>(state.range(0))).cloud;
@@ -78,12 +66,6 @@ std::vector<K::Point_2> projected(const tb::PointCloud& c) {
     out.emplace_back(d.dot(frame.axis(0)), d.dot(frame.axis(1)));
   }
   return out;
-}
-
-void BM_area_gpt_mesh(benchmark::State& state) {
-  const auto& c = cloud_of(state);
-  for (auto _ : state) benchmark::DoNotOptimize(tb::area_gpt_mesh(c).leaf_area);
-  state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
 void BM_pcl_normals_gp3_raw(benchmark::State& state) {
@@ -123,12 +105,6 @@ void BM_pcl_normals_gp3_raw(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
-void BM_perimeter_boundary_edges(benchmark::State& state) {
-  const auto& c = cloud_of(state);
-  for (auto _ : state) benchmark::DoNotOptimize(tb::perimeter_boundary_edges(c).leaf_perimeter);
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-}
-
 // The boundary pass alone on the method's GPT mesh.
 void BM_mesh_boundary(benchmark::State& state) {
   const auto mesh = tb::area_gpt_mesh(cloud_of(state)).mesh;
@@ -151,12 +127,6 @@ void BM_map_edge_count(benchmark::State& state) {
   }
   state.counters["faces"] = static_cast<double>(mesh.faces.size());
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(mesh.faces.size()));
-}
-
-void BM_area_projection_2d(benchmark::State& state) {
-  const auto& c = cloud_of(state);
-  for (auto _ : state) benchmark::DoNotOptimize(tb::area_projection_2d(c).leaf_area);
-  state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
 void BM_cgal_convex_hull_area(benchmark::State& state) {
@@ -191,18 +161,6 @@ void BM_cgal_delaunay_2_area(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
-void BM_area_boundary_polygon(benchmark::State& state) {
-  const auto& c = cloud_of(state);
-  for (auto _ : state) benchmark::DoNotOptimize(tb::area_boundary_polygon(c).leaf_area);
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-}
-
-void BM_lw_boundary_polygon_area(benchmark::State& state) {
-  const auto& c = cloud_of(state);
-  for (auto _ : state) benchmark::DoNotOptimize(tb::lw_boundary_polygon(c).leaf_area);
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-}
-
 void BM_pca_frame(benchmark::State& state) {
   const auto& c = cloud_of(state);
   for (auto _ : state) benchmark::DoNotOptimize(tb::pca_frame(c.points, "bench").centroid);
@@ -213,12 +171,9 @@ void BM_pca_frame(benchmark::State& state) {
 
 // Raw PCL GPT at 1M points takes minutes on two cores (performance.md: 2.3 s
 // per 100k at 100 neighbours); it is measured to 100k.
-BENCHMARK(BM_area_gpt_mesh)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_pcl_normals_gp3_raw)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_perimeter_boundary_edges)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_mesh_boundary)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_map_edge_count)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_area_projection_2d)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_cgal_convex_hull_area)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_area_facet_delaunay)
     ->Arg(10'000)
@@ -227,6 +182,4 @@ BENCHMARK(BM_area_facet_delaunay)
     ->Arg(1'000'000)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_cgal_delaunay_2_area)->Arg(10'000)->Arg(50'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_area_boundary_polygon)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_lw_boundary_polygon_area)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_pca_frame)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);

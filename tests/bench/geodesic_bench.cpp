@@ -2,8 +2,9 @@
 // 1M points: the graph build timed apart from the searches, beside a plain
 // nanoflann kNN of the same k (the reference; performance.md's target is
 // neighbour-search-bound work within 2x of it), with and without Morton
-// ordering, and the whole methods. Bent leaf, 0.5 mm noise, points in random
-// order, as performance.md's reference figures.
+// ordering; the whole methods are catalogue/lw.geodesic_* (catalogue_bench.cpp).
+// The shared bench leaf (0.5 mm noise, points in random order), as
+// performance.md's reference figures.
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -13,27 +14,15 @@
 #include "methods/lw/geodesic_astar.hpp"
 #include "methods/lw/geodesic_dijkstra.hpp"
 #include "methods/lw/geodesic_dijkstra_smoothed.hpp"
-#include "synthetic/analytic_leaf.hpp"
+#include "support/bench_samples.hpp"
 
 namespace {
 
 constexpr int kNeighbours = 8;  // GeodesicOptions{}.neighbours
 
-const tb::Sample& leaf(std::size_t n) {
-  static std::map<std::size_t, tb::Sample> cache;
-  auto it = cache.find(n);
-  if (it == cache.end()) {
-    tb::EllipseLeafSpec spec;
-    spec.semi_length = 0.1;
-    spec.semi_width = 0.04;
-    spec.bend_radius = 0.2;
-    spec.inclination_deg = 35;
-    spec.noise_sd = 0.0005;
-    spec.points = n;
-    it = cache.emplace(n, tb::make_ellipse_leaf(spec, "bench")).first;
-  }
-  return it->second;
-}
+// The shared bench leaf (tests/support/bench_samples.hpp): 20 x 8 cm, bent
+// onto R = 0.2 m, 35 deg, 0.5 mm noise.
+const tb::Sample& leaf(std::size_t n) { return tb::test::bench_leaf(n); }
 
 std::size_t points_of(const benchmark::State& state) { return static_cast<std::size_t>(state.range(0)); }
 
@@ -138,19 +127,6 @@ void BM_search_tip_to_tip(benchmark::State& state) {
   state.counters["expanded_share"] = static_cast<double>(expanded) / static_cast<double>(g.points.size());
 }
 
-// The whole methods: PCA frame, key points, graph, two searches, snapping.
-template <int Which>
-void BM_method(benchmark::State& state) {
-  const auto& s = leaf(points_of(state));
-  for (auto _ : state) {
-    const auto r = Which == 0   ? tb::lw_geodesic_dijkstra(s)
-                   : Which == 1 ? tb::lw_geodesic_astar(s)
-                                : tb::lw_geodesic_dijkstra_smoothed(s);
-    benchmark::DoNotOptimize(r.leaf_length);
-  }
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-}
-
 }  // namespace
 
 #define TB_SIZES ->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime()
@@ -162,6 +138,3 @@ BENCHMARK(BM_geodesic_graph_cloud_smoothed) TB_SIZES;
 BENCHMARK(BM_search_tip_to_tip<false, true>)->Name("BM_dijkstra_tip_to_tip") TB_SIZES;
 BENCHMARK(BM_search_tip_to_tip<true, true>)->Name("BM_astar_tip_to_tip") TB_SIZES;
 BENCHMARK(BM_search_tip_to_tip<false, false>)->Name("BM_dijkstra_tip_to_tip_unsorted") TB_SIZES;
-BENCHMARK(BM_method<0>)->Name("BM_lw_geodesic_dijkstra") TB_SIZES;
-BENCHMARK(BM_method<1>)->Name("BM_lw_geodesic_astar") TB_SIZES;
-BENCHMARK(BM_method<2>)->Name("BM_lw_geodesic_dijkstra_smoothed") TB_SIZES;

@@ -1,6 +1,8 @@
-// lw.pca_box and angle.pca_normal (mvs-ornamentals II-G-2) at 10k, 100k and
-// 1M points, beside PCL's covariance and eigen solver doing the same work:
-// both are two streaming passes, so the ratio to PCL is the number to watch.
+// PCL's covariance and eigen solver doing the work of lw.pca_box and
+// angle.pca_normal (mvs-ornamentals II-G-2) at 10k, 100k and 1M points; the
+// methods are catalogue/lw.pca_box and catalogue/angle.pca_normal
+// (catalogue_bench.cpp, the same leaf): both are two streaming passes, so
+// the ratio to PCL is the number to watch (--benchmark_filter='pca').
 #include <benchmark/benchmark.h>
 
 #include <map>
@@ -11,37 +13,13 @@
 
 #include "methods/angle/pca_normal.hpp"
 #include "methods/lw/pca_box.hpp"
-#include "synthetic/analytic_leaf.hpp"
+#include "support/bench_samples.hpp"
 
 namespace {
 
-const tb::PointCloud& leaf(std::size_t n) {
-  static std::map<std::size_t, tb::Sample> cache;
-  auto it = cache.find(n);
-  if (it == cache.end()) {
-    tb::EllipseLeafSpec spec;
-    spec.semi_length = 0.1;
-    spec.semi_width = 0.04;
-    spec.bend_radius = 0.2;
-    spec.inclination_deg = 35;
-    spec.noise_sd = 0.0005;
-    spec.points = n;
-    it = cache.emplace(n, tb::make_ellipse_leaf(spec, "bench")).first;
-  }
-  return it->second.cloud;
-}
-
-void BM_lw_pca_box(benchmark::State& state) {
-  const auto& c = leaf(static_cast<std::size_t>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(tb::lw_pca_box(c));
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-}
-
-void BM_angle_pca_normal(benchmark::State& state) {
-  const auto& c = leaf(static_cast<std::size_t>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(tb::angle_pca_normal(c, tb::Vec3::UnitZ()));
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-}
+// The shared bench leaf (tests/support/bench_samples.hpp): 20 x 8 cm, bent
+// onto R = 0.2 m, 35 deg, 0.5 mm noise.
+const tb::PointCloud& leaf(std::size_t n) { return tb::test::bench_leaf(n).cloud; }
 
 // PCL equivalent of lw.pca_box, as a PCL user would write it without
 // building a projected copy of the cloud: mean and covariance in one pass
@@ -73,6 +51,4 @@ void BM_pcl_pca_box(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_lw_pca_box)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_angle_pca_normal)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_pcl_pca_box)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
