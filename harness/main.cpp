@@ -18,8 +18,12 @@
 // This file only declares the commands and their options and dispatches;
 // each command's work is in harness/commands/<command>.cpp.
 #include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "harness/commands/commands.hpp"
@@ -32,6 +36,37 @@ std::string join_args(int argc, char** argv) {
   std::string s;
   for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
   return s;
+}
+
+// Levenshtein distance, for "did you mean".
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// CLI11 answers an unknown first word with "A subcommand is required":
+// name the known commands and the nearest one instead (exit 2).
+int unknown_command(const CLI::App& app, const std::string& word) {
+  std::vector<std::string> names;
+  for (const auto* c : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(c->get_name());
+  std::string nearest;
+  std::size_t best = std::string::npos;
+  for (const auto& n : names)
+    if (const std::size_t d = edit_distance(word, n); d < best) best = d, nearest = n;
+  fmt::print(stderr, "traitbench: unknown command '{}'", word);
+  if (best <= std::max<std::size_t>(2, word.size() / 3)) fmt::print(stderr, "; did you mean '{}'?", nearest);
+  fmt::print(stderr, "\ncommands: {}\n(traitbench COMMAND --help for one)\n", fmt::join(names, ", "));
+  return 2;
 }
 
 }  // namespace
@@ -160,6 +195,12 @@ int main(int argc, char** argv) {
   audit_cmd->add_flag("--strict", aa.strict, "exit 1 when a printed figure contradicts its rows or a table is unreadable");
   audit_cmd->add_option("--seed", aa.seed, "seed of the Monte Carlo over rounding")->default_val(20261213);
 
+  if (argc > 1 && argv[1][0] != '-') {
+    const std::string word = argv[1];
+    bool known = false;
+    for (const auto* c : app.get_subcommands([](const CLI::App*) { return true; })) known = known || c->check_name(word);
+    if (!known) return unknown_command(app, word);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -29,7 +29,8 @@ std::vector<SummaryRow> write_run_outputs(const fs::path& out, const RunResult& 
   files.emplace_back("report.md", report_md(run, summary, by_group, fits, ctx, plots));
   files.emplace_back("report.html", report_html(run, summary,
                                                 {.title = ctx.title, .command_line = ctx.command_line,
-                                                 .seed = run.seed, .bootstrap_resamples = ctx.bootstrap.resamples}));
+                                                 .seed = run.seed, .bootstrap_resamples = ctx.bootstrap.resamples,
+                                                 .left_out = ctx.left_out}));
   files.emplace_back("run.json", run_json(run, ctx.provenance, ctx.command_line, ctx.bootstrap.resamples));
   for (const auto& f : ctx.extra_files) files.push_back(f);
 

@@ -34,6 +34,7 @@ struct ReportContext {
   std::string extra_report;  // markdown appended to report.md (a pipeline's section)
   std::vector<std::pair<std::string, std::string>> extra_files;  // relative path, bytes: written with the rest
   RunProvenance provenance;  // for run.json
+  std::vector<std::string> left_out;  // methods not run, each "id: why" (reports, near the top)
 };
 
 // Writes all outputs into `out` (created if needed) and returns the summary

@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "core/format.hpp"
+#include "harness/failure_groups.hpp"
 #include "harness/metrics.hpp"
 #include "harness/outputs.hpp"
 #include "third_party/vega/vega_embedded.hpp"
@@ -162,24 +163,6 @@ struct Page {
 
 std::string trait_name(Trait t) { return std::string(trait_id(t)); }
 
-// Messages differ per sample in their numbers ("got 2 points", "leaf_07.ply");
-// grouping on the text with digit runs masked puts those together.
-std::string reason_pattern(std::string_view message) {
-  std::string out;
-  for (std::size_t i = 0; i < message.size();) {
-    if (std::isdigit(static_cast<unsigned char>(message[i]))) {
-      while (i < message.size() &&
-             (std::isdigit(static_cast<unsigned char>(message[i])) ||
-              (message[i] == '.' && i + 1 < message.size() && std::isdigit(static_cast<unsigned char>(message[i + 1])))))
-        ++i;
-      out += '#';
-    } else {
-      out += message[i++];
-    }
-  }
-  return out;
-}
-
 void header(Page& page, const RunResult& run, const ReportHtmlContext& ctx) {
   auto& b = page.body;
   b += fmt::format("<header>\n<h1>{}</h1>\n<dl class=\"facts\">\n", html(ctx.title));
@@ -199,46 +182,26 @@ void header(Page& page, const RunResult& run, const ReportHtmlContext& ctx) {
 // Failures first: a reader should know what is missing before reading the
 // numbers. Grouped by method and reason, counted in samples (one failed
 // method call fails every trait row of that sample).
-void failures(Page& page, const RunResult& run, const std::vector<SummaryRow>& summary) {
+void failures(Page& page, const RunResult& run, const std::vector<SummaryRow>& summary, const ReportHtmlContext& ctx) {
   auto& b = page.body;
   b += "<section id=\"failures\">\n<h2>Failures and what was not scored</h2>\n";
-  struct Group {
-    std::set<std::string> messages;
-    std::vector<std::string> samples;  // in run order, distinct
-    std::size_t rows = 0;
-  };
-  std::vector<std::pair<std::string, std::string>> order;  // (method or "" for a load failure, pattern)
-  std::map<std::pair<std::string, std::string>, Group> groups;
+  const auto groups = failure_groups(run);
   std::size_t failed_rows = 0;
-  for (const auto& r : run.rows) {
-    if (r.ok) continue;
-    ++failed_rows;
-    const std::pair key{r.load_failed ? std::string() : r.method, reason_pattern(r.error)};
-    auto [it, fresh] = groups.try_emplace(key);
-    if (fresh) order.push_back(key);
-    auto& g = it->second;
-    g.messages.insert(r.error);
-    if (std::find(g.samples.begin(), g.samples.end(), r.sample_id) == g.samples.end()) g.samples.push_back(r.sample_id);
-    ++g.rows;
-  }
+  for (const auto& g : groups) failed_rows += g.rows;
   b += fmt::format("<p>{} of {} result rows failed.</p>\n", failed_rows, run.rows.size());
-  if (!order.empty()) {
-    std::stable_sort(order.begin(), order.end(), [&](const auto& x, const auto& y) {
-      return groups[x].samples.size() > groups[y].samples.size();
-    });
+  if (!groups.empty()) {
     b += "<table class=\"failures\">\n<thead><tr><th>method</th><th>reason</th><th class=\"n\">samples</th>"
          "<th class=\"n\">rows</th><th>sample ids</th></tr></thead>\n<tbody>\n";
-    for (const auto& key : order) {
-      const auto& g = groups[key];
+    for (const auto& g : groups) {
       // One message: as written. Several that differ only in numbers: the
       // pattern, numbers shown as #.
-      const std::string reason = g.messages.size() == 1 ? *g.messages.begin() : key.second + "  (# differs by sample)";
+      const std::string reason = g.varies ? g.reason + "  (# differs by sample)" : g.reason;
       std::string ids;
       const std::size_t shown_ids = std::min<std::size_t>(g.samples.size(), 12);
       for (std::size_t i = 0; i < shown_ids; ++i) ids += fmt::format("{}<code>{}</code>", i ? " " : "", html(g.samples[i]));
       if (shown_ids < g.samples.size()) ids += fmt::format(" … and {} more", g.samples.size() - shown_ids);
       b += fmt::format("<tr><td>{}</td><td class=\"reason\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td>{}</td></tr>\n",
-                       key.first.empty() ? "<em>sample not read</em>" : fmt::format("<code>{}</code>", html(key.first)),
+                       g.method.empty() ? "<em>sample not read</em>" : fmt::format("<code>{}</code>", html(g.method)),
                        html(reason), g.samples.size(), g.rows, ids);
     }
     b += "</tbody>\n</table>\n";
@@ -251,12 +214,15 @@ void failures(Page& page, const RunResult& run, const std::vector<SummaryRow>& s
   if (!unscored.empty())
     b += fmt::format("<p>Measured but not scored (no truth to score against): {}.</p>\n", fmt::join(unscored, "; "));
   std::vector<std::string> idle;
-  for (const auto& m : run.methods)
-    if (std::none_of(run.rows.begin(), run.rows.end(), [&](const ResultRow& r) { return r.method == m; }))
-      idle.push_back(fmt::format("<code>{}</code>", html(m)));
+  for (const auto& m : methods_without_rows(run)) idle.push_back(fmt::format("<code>{}</code>", html(m)));
   if (!idle.empty())
     b += fmt::format("<p>Methods with no rows (no sample of their level in the dataset): {}.</p>\n",
                      fmt::join(idle, ", "));
+  if (!ctx.left_out.empty()) {
+    b += "<p>Left out of this run:</p>\n<ul>\n";
+    for (const auto& l : ctx.left_out) b += fmt::format("<li>{}</li>\n", html(l));
+    b += "</ul>\n";
+  }
   b += "</section>\n";
 }
 
@@ -708,7 +674,7 @@ std::string report_html(const RunResult& run, const std::vector<SummaryRow>& sum
     if (!ctx.timings.empty()) page.body += " <a href=\"#scaling\">runtime scaling</a>";
     page.body += "</nav>\n";
   }
-  failures(page, run, summary);
+  failures(page, run, summary, ctx);
   for (Trait t : traits) trait_section(page, t, run, summary, ctx);
   scaling_section(page, ctx);
 

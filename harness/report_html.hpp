@@ -78,6 +78,7 @@ struct ReportHtmlContext {
   std::optional<int> bootstrap_resamples = {};    // named beside the intervals when given
   std::vector<SweepSeries> sweeps = {};           // shown in their trait's section, in this order
   std::vector<BenchmarkTiming> timings = {};      // the runtime-scaling chart; none: no chart
+  std::vector<std::string> left_out = {};         // methods not run, each "id: why"
 };
 
 // The whole page, UTF-8 (invalid bytes in users' strings become U+FFFD).

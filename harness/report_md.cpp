@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/format.hpp"
+#include "harness/failure_groups.hpp"
 #include "harness/metric_display.hpp"
 #include "harness/metrics.hpp"
 #include "harness/outputs.hpp"
@@ -78,6 +79,114 @@ std::vector<ReportPlot> report_plots(const RunResult& run) {
   return plots;
 }
 
+namespace {
+
+// Near the top: a reader should know what is missing before reading the
+// numbers. Grouped by method and reason (harness/failure_groups.hpp).
+std::string failures_section(const RunResult& run, const std::vector<SummaryRow>& summary, const ReportContext& ctx) {
+  const auto groups = failure_groups(run);
+  std::size_t failed = 0;
+  for (const auto& g : groups) failed += g.rows;
+  std::string md = fmt::format("\n## Failures and what was not scored\n\n{} of {} result rows failed.\n", failed,
+                               run.rows.size());
+  const auto cell = [](std::string e) {
+    std::replace(e.begin(), e.end(), '|', '/');
+    std::replace(e.begin(), e.end(), '\n', ' ');
+    return e;
+  };
+  if (!groups.empty()) {
+    md += "\n| method | reason | samples | rows | sample ids |\n| --- | --- | ---: | ---: | --- |\n";
+    for (const auto& g : groups) {
+      std::string ids;
+      const std::size_t shown = std::min<std::size_t>(g.samples.size(), 8);
+      for (std::size_t i = 0; i < shown; ++i) ids += (i ? ", " : "") + g.samples[i];
+      if (shown < g.samples.size()) ids += fmt::format(" and {} more", g.samples.size() - shown);
+      md += fmt::format("| {} | {}{} | {} | {} | {} |\n", g.method.empty() ? "*sample not read*" : "`" + g.method + "`",
+                        cell(g.reason), g.varies ? " (# differs by sample)" : "", g.samples.size(), g.rows, cell(ids));
+    }
+    md += "\nEvery failed row, with its message: `results.csv` (status `error`).\n";
+  }
+  std::vector<std::string> unscored;
+  for (const auto& s : summary)
+    if (s.n_no_truth > 0) unscored.push_back(fmt::format("`{}` {}: {}", s.method, trait_id(s.trait), s.n_no_truth));
+  if (!unscored.empty())
+    md += fmt::format("\nMeasured but not scored (no truth to score against): {}.\n", fmt::join(unscored, "; "));
+  const auto idle = methods_without_rows(run);
+  if (!idle.empty())
+    md += fmt::format("\nMethods with no rows (no sample of their level in the dataset): `{}`.\n", fmt::join(idle, "`, `"));
+  for (const auto& l : ctx.left_out) md += fmt::format("\nLeft out of this run: {}\n", l);
+  return md;
+}
+
+// A dataset without truth still says something: whether the methods agree.
+// Per trait with at least two methods, each pair on the samples where both
+// gave a value: n, the mean difference (b - a), the Bland-Altman 95 % limits
+// (mean +- 1.96 sd of the differences) and the mean |difference| relative to
+// the pair's mean; then the estimates per sample (the first 40).
+std::string agreement_without_truth(const RunResult& run) {
+  std::map<Trait, std::map<std::string, std::map<std::string, double>>> est;  // trait -> method -> sample -> SI
+  std::vector<std::string> samples;
+  for (const auto& r : run.rows) {
+    if (r.truth) return {};  // scored against truth: the tables above say it
+    if (!r.ok || !r.estimate) continue;
+    est[r.trait][r.method][r.sample_id] = *r.estimate;
+    if (std::find(samples.begin(), samples.end(), r.sample_id) == samples.end()) samples.push_back(r.sample_id);
+  }
+  if (est.empty()) return {};
+  std::string md =
+      "\n## Agreement between methods (no truth in this dataset)\n\nNo sample has a truth value, so nothing is "
+      "scored; instead, per pair of methods on the samples where both gave a value: the mean difference b − a, "
+      "the Bland–Altman 95 % limits of agreement (mean ± 1.96 sd of the differences) and the mean |b − a| "
+      "relative to the pair's mean.\n";
+  for (const auto& [t, by_method] : est) {
+    const auto u = display_unit(t);
+    md += fmt::format("\n### {} ({})\n\n", trait_id(t), u.name);
+    if (by_method.size() >= 2) {
+      md += "| a | b | n | mean b − a | LoA | mean |b − a| / mean % |\n| --- | --- | ---: | ---: | --- | ---: |\n";
+      for (auto a = by_method.begin(); a != by_method.end(); ++a)
+        for (auto b = std::next(a); b != by_method.end(); ++b) {
+          std::vector<double> d;
+          double rel = 0.0;
+          for (const auto& [id, va] : a->second)
+            if (const auto vb = b->second.find(id); vb != b->second.end()) {
+              d.push_back(vb->second - va);
+              const double mean = 0.5 * (va + vb->second);
+              rel += mean != 0.0 ? std::abs(vb->second - va) / std::abs(mean) : 0.0;
+            }
+          if (d.empty()) continue;
+          double m = 0.0, ss = 0.0;
+          for (double x : d) m += x;
+          m /= static_cast<double>(d.size());
+          for (double x : d) ss += (x - m) * (x - m);
+          const double sd = d.size() > 1 ? std::sqrt(ss / static_cast<double>(d.size() - 1)) : std::nan("");
+          md += fmt::format("| `{}` | `{}` | {} | {} | {} to {} | {} |\n", a->first, b->first, d.size(),
+                            format_significant(m * u.per_si, 4), format_significant((m - 1.96 * sd) * u.per_si, 4),
+                            format_significant((m + 1.96 * sd) * u.per_si, 4),
+                            format_significant(100.0 * rel / static_cast<double>(d.size()), 3));
+        }
+      md += "\n";
+    }
+    md += "| sample |";
+    for (const auto& [m, v] : by_method) md += fmt::format(" `{}` |", m);
+    md += "\n| --- |";
+    for (std::size_t i = 0; i < by_method.size(); ++i) md += " ---: |";
+    md += "\n";
+    const std::size_t shown = std::min<std::size_t>(samples.size(), 40);
+    for (std::size_t i = 0; i < shown; ++i) {
+      md += "| " + samples[i] + " |";
+      for (const auto& [m, v] : by_method) {
+        const auto it = v.find(samples[i]);
+        md += " " + (it == v.end() ? std::string("–") : format_significant(it->second * u.per_si, 4)) + " |";
+      }
+      md += "\n";
+    }
+    if (shown < samples.size()) md += fmt::format("\n… and {} more samples in results.csv.\n", samples.size() - shown);
+  }
+  return md;
+}
+
+}  // namespace
+
 std::string report_md(const RunResult& run, const std::vector<SummaryRow>& summary,
                       const std::vector<SummaryRow>& by_group, const std::vector<CalibrationRow>& fits,
                       const ReportContext& ctx, const std::vector<ReportPlot>& plots) {
@@ -93,6 +202,9 @@ std::string report_md(const RunResult& run, const std::vector<SummaryRow>& summa
         "of estimate and truth (what the papers print as R²); `r2_identity` = 1 − SS_res/SS_tot about the "
         "line estimate = truth (it drops below r2 when a method is biased); `ccc` = Lin's concordance; "
         "`loa` = Bland–Altman 95 % limits. Brackets: 95 % bootstrap interval.\n";
+
+  md += failures_section(run, summary, ctx);
+  md += agreement_without_truth(run);
 
   std::set<Trait> traits;
   for (const auto& s : summary) traits.insert(s.trait);
@@ -150,22 +262,6 @@ std::string report_md(const RunResult& run, const std::vector<SummaryRow>& summa
   md += notes_section(run);
   md += details_section(run);
 
-  std::vector<const ResultRow*> failed;
-  for (const auto& r : run.rows)
-    if (!r.ok) failed.push_back(&r);
-  md += fmt::format("\n## Failures\n\n{} of {} result rows failed.\n", failed.size(), run.rows.size());
-  if (!failed.empty()) {
-    md += "\n| sample | method | trait | error |\n| --- | --- | --- | --- |\n";
-    const std::size_t shown = std::min<std::size_t>(failed.size(), 50);
-    for (std::size_t i = 0; i < shown; ++i) {
-      std::string e = failed[i]->error;
-      std::replace(e.begin(), e.end(), '|', '/');
-      std::replace(e.begin(), e.end(), '\n', ' ');
-      md += fmt::format("| {} | `{}` | {} | {} |\n", failed[i]->sample_id, failed[i]->method,
-                        trait_id(failed[i]->trait), e);
-    }
-    if (shown < failed.size()) md += fmt::format("\n… and {} more in results.csv.\n", failed.size() - shown);
-  }
   md += ctx.extra_report;
   return md;
 }

@@ -94,6 +94,13 @@ ComparisonRow judge(const std::string& method, Trait trait, const std::string& m
     auto g = groups.find(p.sample);
     labels.push_back(g == groups.end() ? std::string() : g->second);
   }
+  // One group holding every sample (a preset's one grouping label, e.g.
+  // eggplant-kinect's "leaf") says nothing about nesting; clustering on it
+  // would leave one cluster and no interval, so that nothing could ever be
+  // judged worse. Then each sample is its own cluster.
+  if (labels.size() > 1 && !labels.front().empty() &&
+      std::all_of(labels.begin(), labels.end(), [&](const std::string& l) { return l == labels.front(); }))
+    std::fill(labels.begin(), labels.end(), std::string());
   row.tolerance = pct ? 100.0 * tol / median_of(truths) : tol;
   row.n = d.size();
   row.baseline = mean_of(base_loss);
@@ -177,6 +184,9 @@ RunComparison compare_rows(const std::vector<ResultRow>& baseline, const std::ve
       row.newly_ok = newly_ok;
       if (!truth_changed.empty()) row.verdict = "truth_changed";
       else if (!newly_failing.empty()) row.verdict = "worse";
+      // In one run only, with nothing that was ok lost: said, not judged.
+      else if (paired.empty() && only_c == 0) row.verdict = "missing";
+      else if (paired.empty() && only_b == 0) row.verdict = "new";
       else if (identical) row.verdict = "unchanged";
       else if (row.verdict == "equivalent" && !newly_ok.empty()) row.verdict = "better";
       out.rows.push_back(std::move(row));
@@ -295,6 +305,7 @@ std::string comparison_text(const RunComparison& cmp) {
     if (v == "slower") return 3;
     if (v == "better") return 4;
     if (v == "faster") return 5;
+    if (v == "missing" || v == "new") return 6;
     return 9;
   };
   std::vector<const ComparisonRow*> shown_rows;
@@ -336,6 +347,12 @@ std::string comparison_text(const RunComparison& cmp) {
       continue;
     }
     s += fmt::format("{:<13} {} {}", r->verdict, r->method, r->trait);
+    if (r->verdict == "missing" || r->verdict == "new") {
+      s += r->verdict == "missing"
+               ? fmt::format(": {} row(s) in the baseline only, none of them ok there: not judged\n", r->only_baseline)
+               : fmt::format(": {} row(s) in the current run only: not judged\n", r->only_current);
+      continue;
+    }
     s += fmt::format(": mean |error| {} -> {} {} (change {} [{}, {}], tolerance {} {}; n {}, {} clusters, Wilcoxon p {})",
                      format_significant(r->baseline * u.per_si, 4), format_significant(r->current * u.per_si, 4), u.unit,
                      format_significant(r->delta * u.per_si, 3), format_significant(r->ci_low * u.per_si, 3),
@@ -354,7 +371,8 @@ std::string comparison_text(const RunComparison& cmp) {
     s += "\n";
   }
   std::string line;
-  for (const char* v : {"unchanged", "equivalent", "better", "undecided", "worse", "truth_changed", "same", "faster", "slower"})
+  for (const char* v : {"unchanged", "equivalent", "better", "undecided", "worse", "truth_changed", "missing", "new", "same",
+                        "faster", "slower"})
     if (counts[v] > 0 || std::string(v) == "worse") line += fmt::format("{}{} {}", line.empty() ? "" : ", ", counts[v], v);
   s += fmt::format("{}method x trait: {}\n", shown_rows.empty() ? "" : "\n", line);
   return s;

@@ -19,7 +19,8 @@
 // percent of the median truth), on the samples ok in both runs; the
 // interval is the seeded cluster bootstrap of its mean
 // (harness/paired_stats.hpp), clusters being the samples' groups when the
-// runs say them (run.json), else each sample alone. Tolerances are per
+// runs say them (run.json) and there is more than one, else each sample
+// alone (one group for every sample says nothing of nesting). Tolerances are per
 // trait in SI (core/traits.hpp `negligible`, justified there), overridable
 // by a YAML file `{trait_id: value}`.
 // With `runtime`: per method the ratio of the median seconds per sample

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
+#include "harness/failure_groups.hpp"
 #include "harness/metric_display.hpp"
 
 namespace tb {
@@ -40,6 +43,21 @@ std::string summary_table(const std::vector<SummaryRow>& summary) {
     }
   }
   return out;
+}
+
+std::string failure_summary(const RunResult& run, std::size_t max_lines) {
+  const auto groups = failure_groups(run);
+  if (groups.empty()) return {};
+  std::size_t rows = 0;
+  for (const auto& g : groups) rows += g.rows;
+  std::string s = fmt::format("failed: {} of {} rows, by method and reason:\n", rows, run.rows.size());
+  for (std::size_t i = 0; i < std::min(groups.size(), max_lines); ++i) {
+    const auto& g = groups[i];
+    s += fmt::format("  {} ({} sample{}): {}{}\n", g.method.empty() ? "sample not read" : g.method, g.samples.size(),
+                     g.samples.size() == 1 ? "" : "s", g.reason, g.varies ? " (# differs by sample)" : "");
+  }
+  if (groups.size() > max_lines) s += fmt::format("  ... and {} more reasons in report.md\n", groups.size() - max_lines);
+  return s;
 }
 
 }  // namespace tb

@@ -53,6 +53,10 @@ struct MethodInfo {
   Citation citation = {};
   std::string summary = {};     // one line: what it does
   bool deterministic = true;    // same sample + seed -> same values
+  // The sample must carry one of these parts (methods/stage.hpp: e.g. a stem
+  // axis, "stem_axis" or "stem"), which a pipeline's stages supply and no
+  // file reader does; empty: the points alone suffice.
+  std::vector<std::string> needs_parts = {};
 };
 
 struct Method : MethodInfo {

@@ -3,6 +3,7 @@
 // (harness/pipeline.hpp); writes the run folder (harness/outputs.hpp) and
 // prints the summary table.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <functional>
 
 #include "core/error.hpp"
@@ -114,6 +115,35 @@ int run_pipeline_command(const RunArgs& a) {
   return 0;
 }
 
+// A method that needs a part only a pipeline's stages supply (a stem axis:
+// MethodInfo::needs_parts) fails on every sample of a direct run, whose
+// samples are read from files (no parts) or built in. When the user did not
+// choose the methods, such a method is left out, with the reason, rather
+// than reported as failing on every sample; naming it in --methods runs it.
+std::vector<std::string> leave_out_unfed(const Dataset& ds, std::vector<const Method*>& methods) {
+  std::vector<std::string> out;
+  std::vector<const Method*> kept;
+  for (const Method* m : methods) {
+    bool fed = m->needs_parts.empty();
+    for (const auto& s : ds.samples) {
+      if (fed) break;
+      if (!s.loader || s.meta.level != m->level) continue;  // files carry no parts
+      const Sample full = s.load();
+      for (const auto& p : m->needs_parts) fed = fed || full.parts.count(p) > 0;
+    }
+    if (fed) {
+      kept.push_back(m);
+      continue;
+    }
+    out.push_back(fmt::format("{}: needs the part '{}' on its samples, which only a pipeline's stages supply and no "
+                              "sample of {} carries; run it through a pipeline (traitbench list pipelines) or name "
+                              "it in --methods to run it anyway",
+                              m->id, fmt::join(m->needs_parts, "' or '"), ds.name));
+  }
+  methods = std::move(kept);
+  return out;
+}
+
 }  // namespace
 
 // --set ID:key=value targets one method (which must exist); --set key=value
@@ -121,7 +151,7 @@ int run_pipeline_command(const RunArgs& a) {
 int run_command(const RunArgs& a) {
   if (!a.pipeline.empty()) return run_pipeline_command(a);
   const MethodCatalogue& reg = builtin_methods();
-  const auto methods = reg.match(a.methods);
+  auto methods = reg.match(a.methods);
   RunOptions opts;
   opts.seed = parse_seed(a.seed, "--seed");
   opts.jobs = a.jobs;
@@ -132,13 +162,17 @@ int run_command(const RunArgs& a) {
   const Dataset ds = a.dataset.empty()
                          ? dataset_from_samples("builtin-analytic-leaves", builtin_leaf_set(opts.seed))
                          : read_announced(a.dataset);
+  const auto left_out = a.methods == "*" ? leave_out_unfed(ds, methods) : std::vector<std::string>{};
   const auto result = run_methods(ds, methods, opts);
   ReportContext ctx = report_context(fmt::format("traitbench run: {}", ds.name), a, opts.seed);
   ctx.provenance = {.dataset_root = a.dataset, .pipeline = "", .settings = opts.settings, .jobs = a.jobs};
+  ctx.left_out = left_out;
   const auto summary = write_run_outputs(a.out, result, ctx);
   fmt::print("{}: {} samples x {} methods, {} result rows ({} failed), {:.2f} s\n\n", ds.name, result.samples,
              result.methods.size(), result.rows.size(), failed_rows(result), result.wall_seconds);
   fmt::print("{}", summary_table(summary));
+  if (const auto f = failure_summary(result); !f.empty()) fmt::print("\n{}", f);
+  for (const auto& l : left_out) fmt::print("\nleft out: {}\n", l);
   fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md, {0}/run.json\n", a.out);
   return 0;
 }

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "methods/stage.hpp"
 #include "core/random.hpp"
 #include "methods/common/pca.hpp"
 
@@ -102,7 +103,8 @@ Method angle_ransac_plane_method() {
        .traits = {Trait::LeafAngle},
        .citation = {"corn-tof", "2.4.3, 3.4"},
        .summary = "RANSAC plane (adaptive k) of the leaf points within 0.05 m of the stem axis; angle between plane "
-                  "and axis"},
+                  "and axis",
+       .needs_parts = {kPartStemAxis, kPartStem}},
       [](const Sample& sample, const RansacPlaneOptions& o, std::uint64_t seed) {
         std::string axis_source;
         const Line3 axis = leaf_stem_axis(sample, o, kId, &axis_source);

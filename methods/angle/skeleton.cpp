@@ -8,6 +8,7 @@
 #include <queue>
 
 #include "core/error.hpp"
+#include "methods/stage.hpp"
 #include "methods/common/graph.hpp"
 
 namespace tb {
@@ -99,7 +100,8 @@ Method angle_skeleton_method() {
        .level = Level::Leaf,
        .traits = {Trait::LeafAngle},
        .citation = {"corn-tof", "3.4 (baseline, Table 2)"},
-       .summary = "geodesic level-set skeleton of the leaf from its junction; angle of its first 5 cm to the stem axis"},
+       .summary = "geodesic level-set skeleton of the leaf from its junction; angle of its first 5 cm to the stem axis",
+       .needs_parts = {kPartStemAxis, kPartStem}},
       [](const Sample& sample, const SkeletonAngleOptions& o) {
         std::string axis_source;
         const Line3 axis = leaf_stem_axis(sample, o, kId, &axis_source);

@@ -143,7 +143,13 @@ TEST(Cli, UsageErrorsListWhatIsKnown) {
   EXPECT_EQ(key.code, 2);
   EXPECT_NE(key.err.find("unknown option 'width'"), std::string::npos) << key.err;
   EXPECT_EQ(run_cli("measure --method lw.pca_box --unit inch " + f.string()).code, 2);
-  EXPECT_EQ(run_cli("frobnicate").code, 2);
+  const auto frob = run_cli("frobnicate");
+  EXPECT_EQ(frob.code, 2);
+  EXPECT_NE(frob.err.find("unknown command 'frobnicate'"), std::string::npos) << frob.err;
+  EXPECT_NE(frob.err.find("commands: "), std::string::npos) << frob.err;
+  const auto typo = run_cli("rnu");
+  EXPECT_EQ(typo.code, 2);
+  EXPECT_NE(typo.err.find("did you mean 'run'?"), std::string::npos) << typo.err;
 }
 
 TEST(Cli, RunWithoutArgumentsIsTheMainJobOnBuiltinData) {
@@ -155,6 +161,21 @@ TEST(Cli, RunWithoutArgumentsIsTheMainJobOnBuiltinData) {
   EXPECT_NE(r.out.find("lw.pca_box"), std::string::npos);
   for (const char* f : {"results.csv", "summary.csv", "summary.json", "report.md"})
     EXPECT_TRUE(fs::exists(cwd / "traitbench-out" / f)) << f;
+  // No method fails on the built-in data: the leaf-angle methods, which need
+  // a stem axis the built-in leaves lack, are left out with the reason.
+  EXPECT_NE(r.out.find("(0 failed)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("left out: angle.ransac_plane: needs the part 'stem_axis' or 'stem'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("left out: angle.skeleton"), std::string::npos) << r.out;
+  const auto report = slurp(cwd / "traitbench-out" / "report.md");
+  EXPECT_NE(report.find("Left out of this run: angle.ransac_plane"), std::string::npos);
+  // Named, they run, and the terminal says why they failed, grouped.
+  const auto named = run_cli("run --bootstrap 50 --methods 'angle.*' --out named", cwd);
+  ASSERT_EQ(named.code, 0) << named.err;
+  EXPECT_NE(named.out.find("failed: 48 of 72 rows, by method and reason:"), std::string::npos) << named.out;
+  EXPECT_NE(named.out.find("  angle.ransac_plane (24 samples): angle.ransac_plane: the leaf sample has no"), std::string::npos)
+      << named.out;
+  const auto named_report = slurp(cwd / "named" / "report.md");
+  EXPECT_LT(named_report.find("## Failures and what was not scored"), named_report.find("## leaf_inclination"));
 }
 
 TEST(Cli, RunOnADatasetWithABadSampleKeepsTheOthers) {
@@ -421,4 +442,22 @@ TEST(Cli, PipelinesAreListedAndRunOnADataset) {
   EXPECT_EQ(ok, 6u) << stages;
   const auto results = slurp(out / "results.csv");
   EXPECT_NE(results.find("lw.geodesic_astar,leaf_length"), std::string::npos);
+}
+
+TEST(Cli, ADatasetWithoutTruthGetsAReportOfHowTheMethodsAgree) {
+  const auto dir = scratch() / "no_truth";
+  fs::create_directories(dir);
+  std::ofstream(dir / "a.xyz") << grid_leaf_mm();
+  std::ofstream(dir / "b.xyz") << grid_leaf_mm(",");
+  std::ofstream(dir / "manifest.csv") << "sample_id,path,level,unit\na,a.xyz,leaf,mm\nb,b.xyz,leaf,mm\n";
+  const auto out = scratch() / "no_truth_out";
+  const auto r = run_cli("run --dataset " + dir.string() + " --methods 'lw.pca_box,lw.chord' --out " + out.string() +
+                         " --bootstrap 20");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto report = slurp(out / "report.md");
+  EXPECT_NE(report.find("## Agreement between methods (no truth in this dataset)"), std::string::npos) << report;
+  // The grid leaf is 40 x 20 mm: the box and the chord between its automatic
+  // key points agree on its length to well under a millimetre.
+  EXPECT_NE(report.find("| `lw.chord` | `lw.pca_box` | 2 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| a |"), std::string::npos) << report;
 }

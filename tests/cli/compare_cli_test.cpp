@@ -84,7 +84,7 @@ TEST(CompareCli, AnotherBootstrapIsUnchangedAndExitsZero) {
   EXPECT_EQ(r.code, 0) << r.out << r.err;
   EXPECT_NE(r.out.rfind("worse", 0), 0u) << r.out;
   EXPECT_EQ(r.out.find("\nworse"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("24 unchanged, 0 worse"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("22 unchanged, 0 worse"), std::string::npos) << r.out;
 }
 
 TEST(CompareCli, OtherSamplesAreAChangedTruthNotARegression) {

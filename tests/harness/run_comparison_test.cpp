@@ -133,6 +133,35 @@ TEST(RunComparison, ClustersWidenTheIntervalOfNestedSamples) {
   EXPECT_GT(nested.ci_high - nested.ci_low, flat.ci_high - flat.ci_low);
 }
 
+TEST(RunComparison, OneGroupForEverySampleIsNoNestingAndStillJudged) {
+  // eggplant-kinect labels every leaf "leaf": one cluster would give no
+  // interval and make a 3 % bias unjudgeable; each sample is its own cluster.
+  auto base = rows_of("lw.a"), cur = base;
+  std::map<std::string, std::string> groups;
+  for (auto& r : cur) {
+    groups[r.sample_id] = "leaf";
+    r.estimate = *r.estimate + 0.03 * *r.truth * (*r.estimate >= *r.truth ? 1 : -1);
+  }
+  const auto one = row(compare_rows(base, cur, groups, {}), "lw.a");
+  EXPECT_EQ(one.clusters, one.n);
+  EXPECT_EQ(one.verdict, "worse");
+}
+
+TEST(RunComparison, AMethodInOneRunOnlyIsSaidNotJudged) {
+  auto base = rows_of("lw.a"), failing = rows_of("lw.b");
+  for (auto& r : failing) r.ok = false, r.estimate.reset(), r.error = "declined";
+  auto with_b = base;
+  with_b.insert(with_b.end(), failing.begin(), failing.end());
+  // lw.b failed everywhere and is gone: missing, not worse.
+  auto c = compare_rows(with_b, base, {}, {});
+  EXPECT_EQ(row(c, "lw.b").verdict, "missing");
+  EXPECT_FALSE(c.any_worse());
+  EXPECT_EQ(row(compare_rows(base, with_b, {}, {}), "lw.b").verdict, "new");
+  // lw.a was ok and is gone: worse, by sample.
+  c = compare_rows(base, {}, {}, {});
+  EXPECT_EQ(row(c, "lw.a").verdict, "worse");
+}
+
 TEST(RunComparison, RuntimeIsReportedAndGatesOnlyWhenAsked) {
   auto base = rows_of("lw.a"), cur = base;
   for (auto& r : cur) r.seconds *= 3.0;
