@@ -27,8 +27,9 @@ string(REPLACE ";" "|" TB_EMBEDDED_ARG "${TB_EMBEDDED_FILES}")
 set(TB_EMBEDDED_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/embedded_files_data.cpp)
 add_custom_command(OUTPUT ${TB_EMBEDDED_SOURCE}
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${TB_EMBEDDED_SOURCE} -DFILES=${TB_EMBEDDED_ARG}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake
-  DEPENDS ${TB_EMBEDDED_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/embed_files.cmake
+          -DHEADER=harness/embedded_files.hpp -DFUNCTION=embedded_files
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${TB_EMBEDDED_PATHS} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
   COMMENT "Embedding the pipeline files and the audit's paper knowledge"
   VERBATIM)
 

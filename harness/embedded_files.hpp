@@ -1,18 +1,15 @@
 // Configuration files built into the binary (harness/CMakeLists.txt lists
-// them; harness/embed_files.cmake writes their bytes into a generated
-// source): the built-in pipelines and the audit's paper knowledge. The binary
-// needs no path at run time to find them.
+// them; cmake/embed_files.cmake writes their bytes into a generated source):
+// the built-in pipelines and the audit's paper knowledge. The binary needs no
+// path at run time to find them.
 #pragma once
 
 #include <span>
 #include <string_view>
 
-namespace tb {
+#include "core/embedded_file.hpp"
 
-struct EmbeddedFile {
-  std::string_view path;  // relative to the repository, e.g. "harness/pipelines/corn-tof.yaml"
-  std::string_view text;
-};
+namespace tb {
 
 // In the order harness/CMakeLists.txt lists them.
 [[nodiscard]] std::span<const EmbeddedFile> embedded_files() noexcept;

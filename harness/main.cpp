@@ -5,8 +5,9 @@
 //                  [--set [ID:]key=value ...] [--shard i/N]
 //   traitbench run --pipeline NAME --dataset DIR [--out OUT] [--jobs N] [--seed S] [--set [ID:]key=value ...]
 //   traitbench merge --out OUT [--dataset DIR] SHARD_OUT...
-//   traitbench synth --preset NAME [--count N] [--seed S] --out DIR [--sensor kinect_v2|sr4000|mvs|ideal]
+//   traitbench synth (--preset NAME | --crop FILE) [--count N] [--seed S] --out DIR [--sensor kinect_v2|sr4000|mvs|ideal]
 //                    [--write-meshes] [--write-views] [--jobs N] [--plant-cloud scene|organs]
+//   traitbench crop show NAME|FILE
 //   traitbench render --preset NAME [--sample K] [--seed S] [--sensor ...] --out FILE.png
 //   traitbench register --views DIR --out CLOUD.ply [--axis] [--icp] [--picture FILE.png] [--set STAGE.KEY=VALUE ...]
 //   traitbench experiment FILE.yaml --out DIR [--jobs N]
@@ -83,7 +84,8 @@ int main(int argc, char** argv) {
   auto* synth_cmd = app.add_subcommand("synth", "write a synthetic dataset with exact truth from a paper's preset");
   SynthArgs sa;
   SynthOptions& so = sa.options;
-  synth_cmd->add_option("--preset", so.preset, "preset name (traitbench list presets)")->required();
+  synth_cmd->add_option("--preset", so.preset, "preset name (traitbench list presets)");
+  synth_cmd->add_option("--crop", sa.crop, "crop file (traitbench crop show NAME > FILE, then edit it)");
   synth_cmd->add_option("--count", so.count, "samples (default: the paper's count)")->check(CLI::Range(1, 100000));
   synth_cmd->add_option("--seed", sa.seed, "seed: the same seed gives byte-identical files")->default_val("1");
   synth_cmd->add_option("--out", sa.out, "output dataset folder")->required();
@@ -105,9 +107,15 @@ int main(int argc, char** argv) {
   synth_cmd->add_option("--keep", so.keep_fraction, "random fraction of the points kept")
       ->default_val(1.0)->check(CLI::Range(1e-6, 1.0));
 
+  auto* crop_cmd = app.add_subcommand("crop", "crop files: a preset's crop, leaves, sensor and rig as YAML");
+  crop_cmd->require_subcommand(1);
+  CropArgs cra;
+  auto* crop_show_cmd = crop_cmd->add_subcommand("show", "print a preset's crop file with a comment on every key");
+  crop_show_cmd->add_option("name", cra.name, "preset name (traitbench list presets) or crop file")->required();
+
   auto* render_cmd = app.add_subcommand("render", "picture of a preset's sample: true model beside its simulated scan");
   RenderArgs rna;
-  render_cmd->add_option("--preset", rna.preset, "preset name")->required();
+  render_cmd->add_option("--preset", rna.preset, "preset name or crop file")->required();
   render_cmd->add_option("--sample", rna.sample, "sample number, from 1")->default_val(1)->check(CLI::Range(1, 100000));
   render_cmd->add_option("--seed", rna.seed, "seed, as for synth")->default_val("1");
   render_cmd->add_option("--sensor", rna.sensor, "kinect_v2 | sr4000 | mvs | ideal (default: the paper's)");
@@ -178,6 +186,7 @@ int main(int argc, char** argv) {
       return merge_command(mga);
     }
     if (synth_cmd->parsed()) return synth_command(sa);
+    if (crop_show_cmd->parsed()) return crop_show_command(cra);
     if (render_cmd->parsed()) return render_command(rna);
     if (register_cmd->parsed()) return register_command(rga);
     if (experiment_cmd->parsed()) {

@@ -164,7 +164,7 @@ SynthOptions::PlantCloud parse_plant_cloud(const std::string& text) {
 
 SynthSummary synthesize(const SynthOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const Preset& preset = find_preset(o.preset);
+  const Preset& preset = o.crop ? *o.crop : find_preset(o.preset);
   const int count = o.count > 0 ? o.count : preset.count;
   if (o.count < 0) fail_usage(fmt::format("synth: --count must be >= 1, got {}", o.count));
   if (o.out.empty()) fail_usage("synth: --out is required");

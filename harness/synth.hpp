@@ -1,4 +1,4 @@
-// `traitbench synth`: a preset's samples written as a dataset directory in
+// `traitbench synth`: a preset's (or a crop file's) samples written as a dataset directory in
 // the contract's format (design.md): manifest.csv with exact truth, and per
 // sample one scan file holding every organ's points with their labels.
 //   samples/<id>.ply          the scan, turntable frame, metres; label per
@@ -32,7 +32,8 @@
 namespace tb {
 
 struct SynthOptions {
-  std::string preset;
+  std::string preset;                // a built-in preset's name, unless `crop` is set
+  std::optional<Preset> crop;        // a crop file's preset (load_crop_file), used instead of `preset`
   int count = 0;                     // 0: the preset's paper count
   std::uint64_t seed = 1;
   std::filesystem::path out;

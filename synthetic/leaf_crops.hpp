@@ -18,6 +18,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "core/random.hpp"
@@ -65,7 +66,7 @@ struct LeafRanges {
   // Maize only: a vertical stem axis this far (m) behind the blade base, so
   // that single leaves carry corn-tof's leaf_angle; 0 = none.
   double stem_offset = 0.0;
-  std::string_view source;    // where the ranges come from
+  std::string source;         // where the ranges come from
 };
 
 [[nodiscard]] const LeafRanges& crop_leaf_ranges(Crop crop) noexcept;

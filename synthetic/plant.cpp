@@ -150,6 +150,23 @@ PlantModel build_plant(const PlantSpec& spec) {
   return plant;
 }
 
+std::string_view plant_kind_name(PlantKind kind) noexcept {
+  switch (kind) {
+    case PlantKind::Maize: return "maize";
+    case PlantKind::MaizeTall: return "maize_tall";
+    case PlantKind::Lettuce: return "lettuce";
+    case PlantKind::Maranta: return "maranta";
+    case PlantKind::Dieffenbachia: return "dieffenbachia";
+  }
+  return "?";
+}
+
+std::optional<PlantKind> find_plant_kind(std::string_view name) noexcept {
+  for (auto k : {PlantKind::Maize, PlantKind::MaizeTall, PlantKind::Lettuce, PlantKind::Maranta, PlantKind::Dieffenbachia})
+    if (plant_kind_name(k) == name) return k;
+  return std::nullopt;
+}
+
 PlantSpec random_plant_spec(const PlantDraw& draw, Rng& rng) {
   PlantSpec p;
   p.seed = rng.below(std::numeric_limits<std::uint64_t>::max());
@@ -180,9 +197,11 @@ PlantSpec random_plant_spec(const PlantDraw& draw, Rng& rng) {
       // corn-kinect Table 1: stalk long axes 25-41 mm, short 21-31 mm.
       p.crop = Crop::Maize;
       ranges = crop_leaf_ranges(Crop::Maize);
-      ranges.length = {0.40, 0.85};   // ours: mature maize leaves
-      ranges.aspect = {8.0, 12.0};
-      ranges.elevation_deg = {20, 60};
+      if (!draw.leaf_ranges) {
+        ranges.length = {0.40, 0.85};   // ours: mature maize leaves
+        ranges.aspect = {8.0, 12.0};
+        ranges.elevation_deg = {20, 60};
+      }
       leaves = count(8, 12);
       s.length = rng.uniform(0.55, 0.95);
       s.semi_major_base = rng.uniform(0.0125, 0.0205);
@@ -203,7 +222,12 @@ PlantSpec random_plant_spec(const PlantDraw& draw, Rng& rng) {
       s.length = 0.005 + 0.02 * age;
       s.semi_major_base = rng.uniform(0.004, 0.006) * (1 + age);
       s.semi_minor_base = s.semi_major_base * rng.uniform(0.8, 0.95);
-      const double outer = 0.06 + 0.10 * age;
+      if (draw.leaf_ranges) ranges = *draw.leaf_ranges;
+      const LeafRange& o = draw.outer_leaf_length;
+      if (!(o.lo > 0.0 && o.lo <= o.hi))
+        fail_usage(fmt::format("lettuce: outer leaf length must satisfy 0 < day-28 length <= day-71 length, got [{}, {}]",
+                               o.lo, o.hi));
+      const double outer = o.lo + (o.hi - o.lo) * age;
       ranges.length = {outer, outer};  // scaled per leaf below
       break;
     }
@@ -226,6 +250,7 @@ PlantSpec random_plant_spec(const PlantDraw& draw, Rng& rng) {
       break;
     }
   }
+  if (draw.leaf_ranges && draw.kind != PlantKind::Lettuce) ranges = *draw.leaf_ranges;
   s.semi_major_top = s.semi_major_base * rng.uniform(0.6, 0.8);
   s.semi_minor_top = std::min(s.semi_major_top, s.semi_minor_base * rng.uniform(0.6, 0.8));
   s.major_direction = Vec3(std::cos(azimuth0 * kDeg), std::sin(azimuth0 * kDeg), 0.0);

@@ -29,6 +29,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/random.hpp"
@@ -86,10 +87,19 @@ struct PlantModel {
 //              ornamentals III-A), `leaf_count` leaves (its 23 / 21 and 10 / 8)
 // `leaf_count` 0 draws the crop's own range.
 enum class PlantKind { Maize, MaizeTall, Lettuce, Maranta, Dieffenbachia };
+// "maize", "maize_tall", "lettuce", "maranta", "dieffenbachia".
+[[nodiscard]] std::string_view plant_kind_name(PlantKind kind) noexcept;
+[[nodiscard]] std::optional<PlantKind> find_plant_kind(std::string_view name) noexcept;
 struct PlantDraw {
   PlantKind kind = PlantKind::Maize;
   int day = 50;        // Lettuce only
   int leaf_count = 0;  // 0: the kind's own range
+  // The leaves' ranges (a crop file's `leaf` section); null: the crop's own
+  // (crop_leaf_ranges), with MaizeTall's longer, narrower, lower leaves.
+  const LeafRanges* leaf_ranges = nullptr;
+  // Lettuce only: the outer leaf's length at day 28 and at day 71, m,
+  // linear in between (ours); inner leaves are shorter (plant.cpp).
+  LeafRange outer_leaf_length{0.06, 0.16};
 };
 [[nodiscard]] PlantSpec random_plant_spec(const PlantDraw& draw, Rng& rng);
 

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "synthetic/crop_file.hpp"
 #include "synthetic/raycast.hpp"
 #include "synthetic/sensor_ideal.hpp"
 #include "synthetic/sensor_mvs.hpp"
@@ -17,21 +18,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-constexpr std::array<Preset, 6> kPresets{{
-    {"eggplant-kinect", "single eggplant leaves, one Kinect v2 view from under 1.1 m (eggplant-lw 2.1, 20 leaves)",
-     "eggplant", SensorKind::KinectV2, 20, false},
-    {"maranta-mvs", "potted Maranta arundinacea of 23 / 21 leaves, multi-view stereo (mvs-ornamentals III-A, III-C)",
-     "maranta_arundinacea", SensorKind::Mvs, 2, true},
-    {"dieffenbachia-mvs", "potted Dieffenbachia picta of 10 / 8 leaves, multi-view stereo (mvs-ornamentals III-A, III-C)",
-     "dieffenbachia_picta", SensorKind::Mvs, 2, true},
-    {"corn-tof-v3", "V3 maize seedlings, SR4000 time of flight, 72 views at 5 deg (corn-tof 2.1, 3.1, 5 plants)",
-     "maize", SensorKind::Sr4000, 5, true},
-    {"lettuce-kinect", "butter lettuce at 7 weekly stages, day 28-71, Kinect v2, 18 views at 20 deg from 0.75 m, 45 deg down (lettuce-kinect 2.2, 2.7, 63 pots)",
-     "butter_lettuce", SensorKind::KinectV2, 63, true},
-    {"corn-kinect", "maize plants, Kinect v2, 10 views at 36 deg (corn-kinect, Materials and Methods, 20 plants)", "maize",
-     SensorKind::KinectV2, 20, true},
-}};
-
 constexpr std::array<Trait, 6> kLeafTraits{Trait::LeafLength, Trait::LeafWidth, Trait::LeafArea,
                                            Trait::LeafPerimeter, Trait::LeafInclination, Trait::LeafAngle};
 constexpr std::array<Trait, 10> kPlantTraits{Trait::HeightRelative, Trait::HeightAbsolute, Trait::HeightExtent,
@@ -39,21 +25,14 @@ constexpr std::array<Trait, 10> kPlantTraits{Trait::HeightRelative, Trait::Heigh
                                              Trait::TotalLeafArea, Trait::ProjectedLeafArea, Trait::VolumeTissue,
                                              Trait::VolumeEnvelope};
 
-TurntableRig rig_for(std::string_view preset) {
-  if (preset == "lettuce-kinect") return lettuce_kinect_rig();
-  if (preset == "corn-tof-v3") return corn_tof_rig();
-  if (preset == "corn-kinect") return corn_kinect_rig();
-  return eggplant_kinect_rig();
-}
-
 // A single leaf held in front of the backdrop, its blade centred on the
 // table's axis at the rig's aim height (eggplant-lw photographed leaves on
 // the plant; the rest of the plant is outside the selection it measured).
-PlantModel single_leaf(Crop crop, Rng& rng, double height, const Vec3& camera) {
+PlantModel single_leaf(const Preset& preset, Rng& rng, double height, const Vec3& camera) {
   // eggplant-lw 2.1 selected "a complete leaf point cloud without
   // occlusion": leaves nearly edge-on to the camera are drawn again, until
-  // the blade faces the camera within 60 degrees (ours).
-  LeafSpec spec = random_leaf_spec(crop, rng);
+  // the blade faces the camera within face_camera_within_deg (ours: 60).
+  LeafSpec spec = random_leaf_spec(preset.leaf, rng);
   for (int attempt = 0; attempt < 100; ++attempt) {
     const LeafModel probe = build_leaf(spec);
     Vec3 vector_area = Vec3::Zero();
@@ -61,8 +40,8 @@ PlantModel single_leaf(Crop crop, Rng& rng, double height, const Vec3& camera) {
       vector_area += (probe.blade.vertices[f[1]] - probe.blade.vertices[f[0]])
                          .cross(probe.blade.vertices[f[2]] - probe.blade.vertices[f[0]]);
     const Vec3 to_camera = (camera - Vec3(0, 0, height)).normalized();
-    if (std::abs(vector_area.normalized().dot(to_camera)) >= std::cos(60 * kDeg)) break;
-    spec = random_leaf_spec(crop, rng);
+    if (std::abs(vector_area.normalized().dot(to_camera)) >= std::cos(preset.face_camera_within_deg * kDeg)) break;
+    spec = random_leaf_spec(preset.leaf, rng);
   }
   const double az = spec.pose.azimuth_deg * kDeg, L = spec.shape.length;
   const Vec3 shift = Vec3(-0.5 * L * std::cos(az), -0.5 * L * std::sin(az), height) - spec.pose.base;
@@ -93,9 +72,9 @@ Scene without_background(const Scene& s) {
   return out;
 }
 
-// `radius`: 0.4 m, except for the tall corn-kinect maize, whose leaves reach
-// 0.85 m from the stalk: 0.95 m, still inside the wall 1 m behind the
-// table (plant.cpp, append_backdrop).
+// `radius`: the preset's (0.4 m, except for the tall corn-kinect maize,
+// whose leaves reach 0.85 m from the stalk: 0.95 m, still inside the wall
+// 1 m behind the table, plant.cpp, append_backdrop).
 PointCloud crop_to_setup(const PointCloud& c, double radius) {
   std::vector<std::size_t> keep;
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -123,13 +102,16 @@ SensorKind parse_sensor(std::string_view name) {
   fail_usage(fmt::format("unknown sensor '{}' (known: kinect_v2, sr4000, mvs, ideal)", name));
 }
 
-std::span<const Preset> all_presets() noexcept { return kPresets; }
+std::span<const Preset> all_presets() {
+  static const std::vector<Preset> presets = load_builtin_crops();
+  return presets;
+}
 
 const Preset& find_preset(std::string_view name) {
-  for (const auto& p : kPresets)
+  for (const auto& p : all_presets())
     if (p.name == name) return p;
   std::string known;
-  for (const auto& p : kPresets) known += (known.empty() ? "" : ", ") + std::string(p.name);
+  for (const auto& p : all_presets()) known += (known.empty() ? "" : ", ") + p.name;
   fail_usage(fmt::format("unknown preset '{}' (known: {})", name, known));
 }
 
@@ -146,30 +128,27 @@ SyntheticSample make_sample(const Preset& preset, int index, std::uint64_t seed,
   SyntheticSample s;
   s.id = fmt::format("{}_{:04d}", preset.name, index + 1);
   s.sensor = options.sensor.value_or(preset.sensor);
-  TurntableRig rig = rig_for(preset.name);
-  const std::string_view name = preset.name;
-  if (name == "eggplant-kinect") {
-    s.model = single_leaf(Crop::Eggplant, rng, rig.aim_height, turntable_camera_pose(rig, 0).translation());
-    s.group = "leaf";
+  TurntableRig rig = preset.rig;
+  if (!preset.plants) {
+    s.model = single_leaf(preset, rng, rig.aim_height, turntable_camera_pose(rig, 0).translation());
+    s.group = preset.group;
   } else {
     PlantDraw draw;
-    if (name == "maranta-mvs" || name == "dieffenbachia-mvs") {
-      const bool maranta = name == "maranta-mvs";
-      draw.kind = maranta ? PlantKind::Maranta : PlantKind::Dieffenbachia;
+    draw.kind = preset.architecture;
+    draw.leaf_ranges = &preset.leaf;
+    draw.outer_leaf_length = preset.outer_leaf_length;
+    const auto cycle = static_cast<std::size_t>(index);
+    s.group = preset.group;
+    if (!preset.leaf_counts.empty()) {
       // mvs-ornamentals III-C: samples 1 and 2 of each species.
-      draw.leaf_count = maranta ? (index % 2 == 0 ? 23 : 21) : (index % 2 == 0 ? 10 : 8);
-      s.group = fmt::format("sample_{}", index % 2 + 1);
-    } else if (name == "corn-tof-v3") {
-      draw.kind = PlantKind::Maize;
-      s.group = "v3";
-    } else if (name == "lettuce-kinect") {
-      // Seven weekly stages; with the paper's 63 samples, 9 per stage.
-      draw.kind = PlantKind::Lettuce;
-      draw.day = 28 + 7 * (index % 7);
-      s.group = fmt::format("day_{}", draw.day);
-    } else {
-      draw.kind = PlantKind::MaizeTall;
-      s.group = "plant";
+      const std::size_t k = cycle % preset.leaf_counts.size();
+      draw.leaf_count = preset.leaf_counts[k];
+      if (preset.leaf_counts.size() > 1) s.group = fmt::format("{}_{}", preset.group, k + 1);
+    }
+    if (!preset.days.empty()) {
+      // lettuce-kinect: seven weekly stages; with the paper's 63 samples, 9 per stage.
+      draw.day = preset.days[cycle % preset.days.size()];
+      s.group = fmt::format("{}_{}", preset.group, draw.day);
     }
     s.model = build_plant(random_plant_spec(draw, rng));
   }
@@ -190,7 +169,7 @@ SyntheticSample make_sample(const Preset& preset, int index, std::uint64_t seed,
       t.pose_rotation_error_deg = options.pose_rotation_error_deg;
       t.pose_translation_error = options.pose_translation_error;
       auto scan = scan_turntable(s.model.scene, rig, t);
-      s.scan = crop_to_setup(scan.merged, name == "corn-kinect" ? 0.95 : 0.4);
+      s.scan = crop_to_setup(scan.merged, preset.crop_radius);
       if (options.keep_views) s.views = std::move(scan.views);
       break;
     }
@@ -202,17 +181,17 @@ SyntheticSample make_sample(const Preset& preset, int index, std::uint64_t seed,
           for (auto v : s.model.scene.mesh.faces[f]) top = std::max(top, s.model.scene.mesh.vertices[v].z());
       MvsOptions m;
       m.seed = scan_seed;
-      m.target = Vec3(0, 0, 0.5 * top);
-      m.distance = std::max(0.6, 1.5 * top);
+      m.target = Vec3(0, 0, preset.mvs_target_height_fraction * top);
+      m.distance = std::max(preset.mvs_min_distance, preset.mvs_distance_per_height * top);
       const RayCaster caster(s.model.scene);
-      s.scan = crop_to_setup(scan_mvs(caster, m), 0.4);
+      s.scan = crop_to_setup(scan_mvs(caster, m), preset.mvs_crop_radius);
       break;
     }
     case SensorKind::Ideal: {
       IdealOptions o;
       o.seed = scan_seed;
       o.density = options.ideal_density;
-      s.scan = crop_to_setup(sample_ideal(without_background(s.model.scene), o), name == "corn-kinect" ? 0.95 : 0.4);
+      s.scan = crop_to_setup(sample_ideal(without_background(s.model.scene), o), preset.crop_radius);
       break;
     }
   }

@@ -1,8 +1,10 @@
 // Presets: one per paper experiment, each a way of drawing plants (or single
-// leaves) and the sensor set-up that scanned them. A preset turns a sample
-// index and a seed into a SyntheticSample: the true model, its scan in the
-// turntable frame, and the truth of the plant and of each leaf. Writing the
-// dataset directory is the harness's (harness/synth.hpp).
+// leaves) and the sensor set-up that scanned them. A preset is data: a crop
+// file (synthetic/crop_file.hpp; the six built-in ones are
+// synthetic/crops/<name>.yaml, built into the binary). A preset turns a
+// sample index and a seed into a SyntheticSample: the true model, its scan
+// in the turntable frame, and the truth of the plant and of each leaf.
+// Writing the dataset directory is the harness's (harness/synth.hpp).
 #pragma once
 
 #include <cstdint>
@@ -12,6 +14,7 @@
 #include <string_view>
 #include <vector>
 
+#include "synthetic/leaf_crops.hpp"
 #include "synthetic/plant.hpp"
 #include "synthetic/sensor_turntable.hpp"
 
@@ -22,16 +25,48 @@ enum class SensorKind { KinectV2, Sr4000, Mvs, Ideal };
 // Throws tb::Error (Usage) listing the known names.
 [[nodiscard]] SensorKind parse_sensor(std::string_view name);
 
+// Everything the generator uses to draw a preset's samples; each field is a
+// key of the crop file, declared once with its meaning, unit, valid range
+// and source in crop_file.cpp's key table (`traitbench crop show NAME`).
 struct Preset {
-  std::string_view name;
-  std::string_view description;  // one line, with its paper and section
-  std::string_view species;
-  SensorKind sensor;             // the paper's sensor
-  int count;                     // the paper's sample count
-  bool plants;                   // whole plants (leaf and plant rows) or single leaves (leaf rows only)
+  std::string name;         // also seeds every draw: a renamed copy draws other samples
+  std::string description;  // one line, with its paper and section
+  std::string species;
+  bool plants = true;       // whole plants (leaf and plant rows) or single leaves (leaf rows only)
+  int count = 1;            // the paper's sample count
+  SensorKind sensor = SensorKind::KinectV2;  // the paper's sensor
+  // The manifest's `group` of every sample; with plant.leaf_counts of more
+  // than one entry "<group>_<k>" (k its 1-based position), with plant.days
+  // "<group>_<day>".
+  std::string group;
+
+  // Plants: the architecture (plant.hpp's PlantKind: stem, pot, phyllotaxis),
+  // and per sample i entry i mod size of the leaf counts (empty: the
+  // architecture's own range) and, lettuce only, of the days after sowing.
+  PlantKind architecture = PlantKind::Maize;
+  std::vector<int> leaf_counts;
+  std::vector<int> days;
+  LeafRange outer_leaf_length{0.06, 0.16};  // lettuce only: PlantDraw::outer_leaf_length
+  // Single leaves: a leaf whose blade faces the camera by more than this is
+  // drawn again (eggplant-lw 2.1 selected unoccluded leaves).
+  double face_camera_within_deg = 60.0;
+
+  LeafRanges leaf;  // every leaf's ranges (lettuce: length and elevation follow the day instead)
+  // Depth cameras (kinect_v2, sr4000): the turntable set-up; another depth
+  // sensor than rig.camera stands at least 0.2 m beyond its minimum range.
+  TurntableRig rig;
+  std::string rig_source;   // where the rig's numbers come from
+  double crop_radius = 0.4;  // m: depth-camera and ideal scans keep points within it of the axis
+  // Multi-view stereo: cameras aimed at target_height_fraction of the
+  // plant's top, from max(min_distance, distance_per_height x top).
+  double mvs_target_height_fraction = 0.5;
+  double mvs_distance_per_height = 1.5;
+  double mvs_min_distance = 0.6;  // m
+  double mvs_crop_radius = 0.4;   // m
 };
 
-[[nodiscard]] std::span<const Preset> all_presets() noexcept;
+// The built-in presets (synthetic/crops/*.yaml, in their listed order).
+[[nodiscard]] std::span<const Preset> all_presets();
 // Throws tb::Error (Usage) listing the known presets.
 [[nodiscard]] const Preset& find_preset(std::string_view name);
 

@@ -52,59 +52,6 @@ Vec3 random_unit(Rng& rng) {
 
 }  // namespace
 
-TurntableRig lettuce_kinect_rig() {
-  TurntableRig r;
-  r.name = "lettuce-kinect";
-  r.camera = kinect_v2();
-  r.capture.frames_averaged = 50;
-  r.views = 18;
-  r.step_deg = 20.0;
-  r.aim_height = 0.2;
-  r.distance = 0.75;
-  r.tilt_down_deg = 45.0;
-  return r;
-}
-
-TurntableRig corn_tof_rig() {
-  TurntableRig r;
-  r.name = "corn-tof";
-  r.camera = sr4000();
-  r.views = 72;
-  r.step_deg = 5.0;
-  r.aim_height = 0.3;
-  r.distance = 1.0;
-  r.tilt_down_deg = 0.0;
-  return r;
-}
-
-TurntableRig corn_kinect_rig() {
-  TurntableRig r;
-  r.name = "corn-kinect";
-  r.camera = kinect_v2();
-  r.views = 10;
-  r.step_deg = 36.0;
-  // corn-kinect: "as close to the corn as possible" while the plant is in
-  // view. At 1.4 m, level, aimed at 0.75 m, the 60 deg vertical field spans
-  // z = -0.06 to 1.56 m on the axis: the preset's 1.0-1.4 m maize whole
-  // (ours; at 1.0 m and 20 deg down the tops above ~0.97 m were cut off).
-  r.aim_height = 0.75;
-  r.distance = 1.4;
-  r.tilt_down_deg = 0.0;
-  return r;
-}
-
-TurntableRig eggplant_kinect_rig() {
-  TurntableRig r;
-  r.name = "eggplant-kinect";
-  r.camera = kinect_v2();
-  r.views = 1;
-  r.step_deg = 0.0;
-  r.aim_height = 0.3;
-  r.distance = 0.9;
-  r.tilt_down_deg = 30.0;
-  return r;
-}
-
 void check_rig(const TurntableRig& rig) {
   auto bad = [&](const std::string& what) { fail_usage(fmt::format("turntable {}: {}", rig.name, what)); };
   if (rig.views < 1) bad(fmt::format("views must be >= 1, got {}", rig.views));

@@ -42,24 +42,8 @@ struct TurntableRig {
   double tilt_down_deg = 45.0;     // optical axis below horizontal, [-89, 89]
 };
 
-// lettuce-kinect: Kinect v2, 18 views at 20 deg (2.2), "facing the plant
-// downward by 45 deg, at a distance of about 0.75 m" (2.1), 50 frames
-// averaged per view (2.2). Aim height ours: 0.2 m, just above the pot rim
-// (0.17 m, plant_parts.hpp), where a butter lettuce's head sits.
-[[nodiscard]] TurntableRig lettuce_kinect_rig();
-// corn-tof: SR4000, 72 views at 5 deg (3.1). The paper turns every view
-// about the camera's own y axis through one calibrated point (2.1.3,
-// ROTATION_y), which is exact only with the camera level: tilt 0. Distance
-// (1.0 m, beyond the SR4000's 0.8 m calibrated minimum, and fitting a V3
-// plant in the 34.6 deg vertical field) and aim height (0.3 m) ours.
-[[nodiscard]] TurntableRig corn_tof_rig();
-// corn-kinect: Kinect v2, turned "9 times" by 36 deg: 10 views (Materials
-// and Methods), "as close to the corn as possible" within the Kinect's
-// range. Distance 1.0 m, tilt 20 deg, aim height 0.4 m ours.
-[[nodiscard]] TurntableRig corn_kinect_rig();
-// eggplant-lw: one Kinect 2.0 view from "less than 1.1 m" (2.1), no
-// registration. Distance 0.9 m, tilt 30 deg, aim height 0.3 m ours.
-[[nodiscard]] TurntableRig eggplant_kinect_rig();
+// The papers' rigs are the presets' crop files (synthetic/crops/*.yaml,
+// section rig): find_preset("lettuce-kinect").rig.
 
 // Throws tb::Error (Usage) naming the field on a rig outside its ranges.
 void check_rig(const TurntableRig& rig);

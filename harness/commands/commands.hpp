@@ -56,14 +56,20 @@ struct MergeArgs {
 };
 int merge_command(const MergeArgs& args);
 
-// `synth --preset NAME ... --out DIR`: the options as typed, turned into
-// SynthOptions by the command.
+// `synth (--preset NAME | --crop FILE) ... --out DIR`: the options as typed,
+// turned into SynthOptions by the command.
 struct SynthArgs {
-  SynthOptions options;  // all but seed, out, sensor, plant_cloud, noise and density
-  std::string seed = "1", sensor, out, plant_cloud = "scene";
+  SynthOptions options;  // all but seed, out, sensor, plant_cloud, noise, density and the crop file
+  std::string seed = "1", sensor, out, plant_cloud = "scene", crop;
   double noise_mm = 0.0, density_per_mm2 = 1.0;
 };
 int synth_command(const SynthArgs& args);
+
+// `crop show NAME|FILE`: the crop file with a comment on every key.
+struct CropArgs {
+  std::string name;  // a preset's name or a crop file's path
+};
+int crop_show_command(const CropArgs& args);
 
 // `render --preset NAME [--sample K] ... --out FILE.png`.
 struct RenderArgs {

@@ -26,7 +26,10 @@ int list_command(const ListArgs& a) {
     for (const auto& m : metric_infos())
       fmt::print("{}\t{}\t{}\n", m.name, m.higher_is_better ? "higher is better" : "lower is better", m.definition);
   } else if (what == "presets") {
-    for (const auto& p : all_presets()) fmt::print("{}\t{}\n", p.name, p.description);
+    // name, level, sensor, count, one line (synthetic/crops/NAME.yaml).
+    for (const auto& p : all_presets())
+      fmt::print("{}\t{}\t{}\t{}\t{}\n", p.name, p.plants ? "plant" : "leaf", sensor_name(p.sensor), p.count,
+                 p.description);
   } else if (what == "stages") {
     fmt::print("{}", stages_listing(a.with_options));
   } else if (what == "pipelines") {

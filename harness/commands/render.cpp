@@ -5,13 +5,14 @@
 #include "core/atomic_file.hpp"
 #include "harness/commands/commands.hpp"
 #include "harness/render.hpp"
+#include "synthetic/crop_file.hpp"
 
 namespace tb {
 
 int render_command(const RenderArgs& a) {
   SampleOptions opts;
   if (!a.sensor.empty()) opts.sensor = parse_sensor(a.sensor);
-  const auto sample = make_sample(find_preset(a.preset), a.sample - 1, parse_seed(a.seed, "--seed"), opts);
+  const auto sample = make_sample(resolve_crop(a.preset), a.sample - 1, parse_seed(a.seed, "--seed"), opts);
   write_file_atomic(a.out, render_sample_png(sample));
   fmt::print("wrote {} ({}, {} points)\n", a.out, sample.id, sample.scan.size());
   return 0;

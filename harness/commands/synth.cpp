@@ -1,13 +1,19 @@
-// `traitbench synth`: a preset's synthetic dataset with exact truth
-// (harness/synth.hpp).
+// `traitbench synth`: a preset's or a crop file's synthetic dataset with
+// exact truth (harness/synth.hpp).
 #include <fmt/format.h>
 
+#include "core/error.hpp"
 #include "harness/commands/commands.hpp"
+#include "synthetic/crop_file.hpp"
 
 namespace tb {
 
 int synth_command(const SynthArgs& a) {
   SynthOptions so = a.options;
+  if (so.preset.empty() == a.crop.empty())
+    fail_usage("synth: give exactly one of --preset NAME (traitbench list presets) and --crop FILE");
+  // The whole file is checked here, before any sample is drawn.
+  if (!a.crop.empty()) so.crop = load_crop_file(a.crop);
   so.seed = parse_seed(a.seed, "--seed");
   so.out = a.out;
   so.extra_noise_sd = a.noise_mm * 1e-3;
@@ -17,7 +23,7 @@ int synth_command(const SynthArgs& a) {
   const auto r = synthesize(so);
   fmt::print("{}: {} samples, {} plant rows, {} leaf rows ({} leaves seen by fewer than {} points left out), "
              "{} points, {:.1f} s\nwrote {}/manifest.csv\n",
-             so.preset, r.samples, r.plant_rows, r.leaf_rows, r.leaves_unseen, so.min_leaf_points, r.points,
+             so.crop ? a.crop : so.preset, r.samples, r.plant_rows, r.leaf_rows, r.leaves_unseen, so.min_leaf_points, r.points,
              r.seconds, a.out);
   return 0;
 }

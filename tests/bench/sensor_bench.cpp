@@ -13,6 +13,7 @@
 
 #include "core/random.hpp"
 #include "synthetic/raycast.hpp"
+#include "synthetic/presets.hpp"
 #include "synthetic/sensor_depth_camera.hpp"
 #include "synthetic/sensor_ideal.hpp"
 #include "synthetic/sensor_mvs.hpp"
@@ -50,7 +51,7 @@ const tb::RayCaster& caster() {
 // The lettuce-kinect set-up's first view (camera 0.75 m from the plant,
 // 45 deg down).
 Eigen::Isometry3d kinect_pose() {
-  const auto rig = tb::lettuce_kinect_rig();
+  const auto rig = tb::find_preset("lettuce-kinect").rig;
   return tb::turntable_camera_pose(rig, 0);
 }
 
@@ -115,7 +116,7 @@ void BM_kinect_v2_view(benchmark::State& state) {
 
 void BM_sr4000_view(benchmark::State& state) {
   const auto camera = tb::sr4000();
-  const auto pose = tb::turntable_camera_pose(tb::corn_tof_rig(), 0);
+  const auto pose = tb::turntable_camera_pose(tb::find_preset("corn-tof-v3").rig, 0);
   std::size_t points = 0;
   for (auto _ : state) {
     const auto frame = tb::capture_depth(caster(), camera, pose);
@@ -153,7 +154,7 @@ void BM_ideal_sampling(benchmark::State& state) {
 
 // A whole lettuce-kinect turntable scan (18 views) of the canopy.
 void BM_lettuce_turntable_scan(benchmark::State& state) {
-  const auto rig = tb::lettuce_kinect_rig();
+  const auto rig = tb::find_preset("lettuce-kinect").rig;
   for (auto _ : state) {
     const auto scan = tb::scan_turntable(canopy(), rig);
     benchmark::DoNotOptimize(scan.merged.points.data());

@@ -20,6 +20,7 @@
 #include "harness/synth.hpp"
 #include "support/errors.hpp"
 #include "support/temp_dir.hpp"
+#include "synthetic/presets.hpp"
 #include "synthetic/sensor_turntable.hpp"
 
 using namespace tb;
@@ -89,7 +90,7 @@ TEST(Views, DepthToCloudIsThePinholeBackProjection) {
 TEST(Views, PoseFromAxisMatchesTheRigsTruePoses) {
   // The rig's axis in the camera frame (the camera is fixed in the lab):
   // the turntable origin and +z seen from view 0.
-  TurntableRig rig = lettuce_kinect_rig();
+  TurntableRig rig = find_preset("lettuce-kinect").rig;
   const Eigen::Isometry3d cam0 = turntable_camera_pose(rig, 0).inverse();  // turntable -> camera
   const Vec3 point = cam0 * Vec3::Zero();
   const Vec3 dir = cam0.linear() * Vec3::UnitZ();
@@ -125,7 +126,7 @@ TEST(Views, DepthFramesWithAViewsCsvGiveTheSameViews) {
   // A views.csv describing synth's depth PNGs with the rig's intrinsics and
   // axis: the same points (to the PNG's whole millimetres: the preset
   // averages 50 frames) and the true poses.
-  const TurntableRig rig = lettuce_kinect_rig();
+  const TurntableRig rig = find_preset("lettuce-kinect").rig;
   const auto& k = rig.camera.intrinsics;
   const Eigen::Isometry3d cam0 = turntable_camera_pose(rig, 0).inverse();
   const Vec3 p = cam0 * Vec3::Zero(), d = cam0.linear() * Vec3::UnitZ();

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "support/errors.hpp"
+#include "synthetic/presets.hpp"
 #include "synthetic/sensor_targets.hpp"
 #include "synthetic/sensor_turntable.hpp"
 
@@ -54,29 +55,29 @@ TurntableRig clean_rig(int views, double step) {
 }  // namespace
 
 TEST(SensorTurntable, PresetsFollowThePapers) {
-  const auto lettuce = lettuce_kinect_rig();
+  const auto lettuce = find_preset("lettuce-kinect").rig;
   EXPECT_EQ(lettuce.views, 18);
   EXPECT_EQ(lettuce.step_deg, 20.0);
   EXPECT_EQ(lettuce.distance, 0.75);
   EXPECT_EQ(lettuce.tilt_down_deg, 45.0);
   EXPECT_EQ(lettuce.capture.frames_averaged, 50);
   EXPECT_EQ(lettuce.camera.name, "kinect_v2");
-  const auto tof = corn_tof_rig();
+  const auto tof = find_preset("corn-tof-v3").rig;
   EXPECT_EQ(tof.views, 72);
   EXPECT_EQ(tof.step_deg, 5.0);
   EXPECT_EQ(tof.camera.name, "sr4000");
   EXPECT_EQ(tof.tilt_down_deg, 0.0);
-  const auto ck = corn_kinect_rig();
+  const auto ck = find_preset("corn-kinect").rig;
   EXPECT_EQ(ck.views, 10);
   EXPECT_EQ(ck.step_deg, 36.0);
-  EXPECT_EQ(eggplant_kinect_rig().views, 1);
-  EXPECT_LT(eggplant_kinect_rig().distance, 1.1);
+  EXPECT_EQ(find_preset("eggplant-kinect").rig.views, 1);
+  EXPECT_LT(find_preset("eggplant-kinect").rig.distance, 1.1);
   // Each preset covers the full circle exactly once.
   for (const auto& r : {lettuce, tof, ck}) EXPECT_NEAR(r.views * r.step_deg, 360.0, 1e-12);
 }
 
 TEST(SensorTurntable, TruePosesCircleTheAxisLookingAtTheAimPoint) {
-  const auto rig = lettuce_kinect_rig();
+  const auto rig = find_preset("lettuce-kinect").rig;
   const Vec3 aim = rig.axis_point + Vec3(0, 0, rig.aim_height);
   for (int i = 0; i < rig.views; ++i) {
     const auto pose = turntable_camera_pose(rig, i);
@@ -186,7 +187,7 @@ TEST(SensorTurntable, SameSeedSameScanAtAnyThreadCount) {
   spec.leaves = 10;
   spec.triangles_per_leaf = 100;
   const Scene scene = canopy_scene(spec);
-  auto rig = corn_kinect_rig();
+  auto rig = find_preset("corn-kinect").rig;
   rig.views = 3;
   TurntableOptions o;
   o.seed = 9;
@@ -203,7 +204,7 @@ TEST(SensorTurntable, SameSeedSameScanAtAnyThreadCount) {
 }
 
 TEST(SensorTurntable, RigIsChecked) {
-  auto rig = lettuce_kinect_rig();
+  auto rig = find_preset("lettuce-kinect").rig;
   rig.views = 0;
   EXPECT_EQ(test::message_of([&] { (void)scan_turntable(Scene{}, rig); }),
             "turntable lettuce-kinect: views must be >= 1, got 0");

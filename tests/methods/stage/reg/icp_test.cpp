@@ -11,6 +11,7 @@
 
 #include "core/random.hpp"
 #include "methods/stage/reg/icp.hpp"
+#include "synthetic/presets.hpp"
 #include "synthetic/plant.hpp"
 #include "turntable_scans.hpp"
 
@@ -122,7 +123,7 @@ TEST(StageRegistration, IcpOnASyntheticLettuce) {
   draw.day = 42;
   PlantSpec spec = random_plant_spec(draw, rng);
   const PlantModel plant = build_plant(spec);
-  TurntableRig rig = lettuce_kinect_rig();
+  TurntableRig rig = find_preset("lettuce-kinect").rig;
   rig.camera.intrinsics = PinholeIntrinsics::from_fov(256, 212, 70.6, 60.0);
   TurntableOptions o;
   o.seed = 8;

@@ -1,0 +1,53 @@
+# Crop file lettuce-kinect: a crop, its plant architecture, its leaves, its sensor and its rig (traitbench crop show lettuce-kinect).
+# Ranges [min, max] are drawn uniformly per leaf or plant; SI units. Each comment: meaning; valid values;
+# source. Edit a copy and run `traitbench synth --crop FILE --out DIR`; the same seed gives the same files.
+name: "lettuce-kinect"                # the preset's name: sample ids are NAME_0001, ...; it also seeds every draw, so a renamed copy draws other samples; a name of letters, digits, '-' and '_'; source: ours
+description: "butter lettuce at 7 weekly stages, day 28-71, Kinect v2, 18 views at 20 deg from 0.75 m, 45 deg down (lettuce-kinect 2.2, 2.7, 63 pots)"  # one line: the crop, the sensor, the paper and section it imitates; text; source: ours
+species: "butter_lettuce"             # the manifest's species column; text; source: the paper's crop
+level: plant                          # single leaves (leaf rows only) or whole plants (a plant row and a row per seen leaf); one of leaf | plant; source: the paper's experiment
+count: 63                             # samples written when synth has no --count; integer in [1, 100000] samples; source: the paper's sample count (description)
+sensor: kinect_v2                     # the simulated sensor (synth --sensor overrides it); one of kinect_v2 | sr4000 | mvs | ideal; source: the paper's sensor
+group: "day"                          # the manifest's group of every sample; with several plant.leaf_counts GROUP_k (k the entry), with plant.days GROUP_DAY; text; source: the paper's grouping
+plant:  # the plant's architecture (level plant)
+  architecture: lettuce               # stem, pot and phyllotaxis as synthetic/plant.hpp draws them: V3 maize seedling, tall maize, lettuce rosette, potted ornamentals; one of maize | maize_tall | lettuce | maranta | dieffenbachia; only for level plant; source: corn-tof 3.1, corn-kinect Table 1, lettuce-kinect 2.7, mvs-ornamentals III-A
+  leaf_counts: []                     # leaves of sample i: entry i mod the list's length; [] draws the architecture's own range; list of integers in [1, 200] leaves; only for level plant; source: mvs-ornamentals III-C (23 / 21 and 10 / 8 leaves); [] ours
+  days: [28, 35, 42, 49, 56, 63, 70]  # days after sowing of sample i: entry i mod the list's length; non-empty list of integers in [28, 71] days; only for plant.architecture lettuce; source: lettuce-kinect 2.7
+  outer_leaf_length_m: [0.06, 0.16]   # the outer leaf's length at day 28 and at day 71, linear in between; inner leaves shorter; [min, max] with min <= max, both in (0, 0.5] m; only for plant.architecture lettuce; source: ours: typical of butter lettuce
+leaf:  # every leaf's shape, deformation and pose
+  outline: gielis                     # the outline family (synthetic/leaf_outline.hpp): Gielis superformula or maize strap; one of gielis | strap; source: per crop: leaf.source
+  aspect: [0.9, 1.4]                  # L / W, the blade's length over its width; [min, max] with min <= max, both in [0.1, 100]; source: per crop: leaf.source
+  exponent: [1.8, 2.2]                # Gielis exponents n1 = n2 = n3; [min, max] with min <= max, both in [1, 100]; only for leaf.outline gielis; source: per crop: leaf.source
+  ovate: [0.2, 0.6]                   # egg warp: < 0 widest toward the base, > 0 toward the tip; [min, max] with min <= max, both in [-1.5, 1.5]; only for leaf.outline gielis; source: per crop: leaf.source
+  notch_depth: [0, 0]                 # cordate notch at the base, fraction of the radius; [min, max] with min <= max, both in [0, 0.8); only for leaf.outline gielis; source: per crop: leaf.source
+  notch_halfwidth_rad: [0.3, 0.3]     # angular half-width of the notch; [min, max] with min <= max, both in (0.05, 1.5] rad; only for leaf.outline gielis; source: per crop: leaf.source
+  tip_extension: [0, 0]               # acuminate tip, relative lengthening of the radius; [min, max] with min <= max, both in [0, 3]; only for leaf.outline gielis; source: per crop: leaf.source
+  tip_halfwidth_rad: [0.3, 0.3]       # angular half-width of the tip; [min, max] with min <= max, both in (0.05, 1.5] rad; only for leaf.outline gielis; source: per crop: leaf.source
+  margin_wave: [0.01, 0.05]           # in-plane undulation of the margin, relative radius; [min, max] with min <= max, both in [0, 0.3); only for leaf.outline gielis; source: per crop: leaf.source
+  margin_wave_count: [6, 14]          # undulations around the margin, an integer drawn uniformly; [min, max] of integers with min <= max, both in [0, 64] count; only for leaf.outline gielis; source: per crop: leaf.source
+  bend_turn_rad: [-0.6, 0.6]          # midrib bending, curvature x L (> 0 toward the upper side); [min, max] with min <= max, both in [-12.57, 12.57] rad; source: per crop: leaf.source
+  droop_turn_rad: [-0.4, 0]           # turn the tip droop adds at the tip (< 0 droops); [min, max] with min <= max, both in [-12.57, 12.57] rad; source: per crop: leaf.source
+  cup_turn_rad: [0.1, 0.8]            # the margin's turn at the base from cupping (> 0 margins up); [min, max] with min <= max, both in [-3.142, 3.142] rad; source: per crop: leaf.source
+  roll_turn_rad: [0, 0]               # cupping added toward the tip (rolled tips); [min, max] with min <= max, both in [-3.142, 3.142] rad; source: per crop: leaf.source
+  twist_rad: [-0.2, 0.2]              # rotation of the cross-section about the midrib at the tip; [min, max] with min <= max, both in [-6.283, 6.283] rad; source: per crop: leaf.source
+  wave_relative: [0.01, 0.06]         # out-of-plane margin waves, amplitude / W; [min, max] with min <= max, both in [0, 1]; source: per crop: leaf.source
+  wave_count: [2, 6]                  # waves along L; [min, max] with min <= max, both in [0, 100] count; source: per crop: leaf.source
+  roll_deg: [-15, 15]                 # roll about the midrib at the base (> 0 lifts the left margin); [min, max] with min <= max, both in [-180, 180] deg; source: per crop: leaf.source
+  thickness_m: [0.0003, 0.0006]       # blade thickness, for the volume_tissue truth; [min, max] with min <= max, both in [0, 0.01] m; source: per crop: leaf.source
+  petiole_probability: 0              # chance that a leaf has a petiole; number in [0, 1]; source: per crop: leaf.source
+  stem_offset_m: 0                    # a vertical stem axis this far behind the blade base gives single leaves corn-tof's leaf_angle truth; 0 none; number in [0, 0.1] m; source: corn-tof Table 1 (a V3 stem's semi-major axis)
+  source: "lettuce-kinect 2.7 (butter lettuce, days 28-71); sizes, outline, deformations and pose ours, typical of butter lettuce over those weeks (the paper prints no leaf sizes)"  # where this crop's leaf ranges come from; text; source: ours
+rig:  # the turntable set-up of the depth cameras (kinect_v2, sr4000)
+  camera: kinect_v2                   # the depth camera the rig's distances were chosen for; another depth sensor stands at least 0.2 m beyond its minimum range; one of kinect_v2 | sr4000; source: per crop: rig.source
+  views: 18                           # views per sample, the table turning between them; integer in [1, 3600] views; source: per crop: rig.source
+  step_deg: 20                        # table rotation between views; number in [-360, 360] deg; source: per crop: rig.source
+  aim_height_m: 0.2                   # height above the table the optical axis aims at (single leaves: the blade's centre); number in [0, 3] m; source: per crop: rig.source
+  distance_m: 0.75                    # camera centre to the aim point; number in (0, 10] m; source: per crop: rig.source
+  tilt_down_deg: 45                   # optical axis below horizontal; number in [-89, 89] deg; source: per crop: rig.source
+  frames_averaged: 50                 # depth frames averaged per view; integer in [1, 1000] frames; source: per crop: rig.source
+  crop_radius_m: 0.4                  # depth-camera and ideal scans keep the points within this distance of the table's axis (inside the wall 1 m behind it); number in (0, 1) m; source: ours: the papers' pass-through filters
+  source: "lettuce-kinect 2.2: Kinect v2, 18 views at 20 deg, 50 frames averaged per view; 2.1: facing the plant 45 deg downward from about 0.75 m; aim height 0.2 m ours (just above the 0.17 m pot rim)"  # where this crop's rig numbers come from; text; source: ours
+mvs:  # the multi-view stereo camera rings (sensor mvs)
+  target_height_fraction: 0.5         # cameras aim at this fraction of the plant's top; number in [0, 1]; source: ours (framing the plant)
+  distance_per_height: 1.5            # camera distance as a multiple of the plant's top; number in (0, 10]; source: ours (framing the plant)
+  min_distance_m: 0.6                 # least camera distance; number in (0, 10] m; source: ours (framing the plant)
+  crop_radius_m: 0.4                  # multi-view stereo scans keep the points within this distance of the axis; number in (0, 1) m; source: ours: mvs-ornamentals II-D's 0.5 m cube
