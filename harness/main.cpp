@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--out", mga.out, "output folder")->default_val("traitbench-out");
   merge_cmd->add_option("--bootstrap", mga.bootstrap, "bootstrap resamples")->default_val(2000)->check(CLI::Range(0, 1000000));
 
-  auto* synth_cmd = app.add_subcommand("synth", "write a synthetic dataset with exact truth from a paper's preset");
+  auto* synth_cmd = app.add_subcommand("synth", "write a synthetic dataset with exact truth from a paper's preset or a crop file");
   SynthArgs sa;
   SynthOptions& so = sa.options;
   synth_cmd->add_option("--preset", so.preset, "preset name (traitbench list presets)");

@@ -87,7 +87,9 @@ bool gielis(const Preset& p) { return p.leaf.family == OutlineFamily::Gielis; }
 bool strap(const Preset& p) { return p.leaf.family == OutlineFamily::Strap; }
 bool petioles(const Preset& p) { return p.leaf.petiole_probability > 0.0; }
 
-// Builders of the table's rows.
+// Builders of the table's rows. A row's `field` hands out a reference into
+// a Preset; getters apply it to a const Preset through const_cast and only
+// read, so one accessor serves both directions.
 class Table {
  public:
   Table& real(std::string path, std::function<double&(Preset&)> field, Bounds b, std::string unit, std::string meaning,
@@ -390,6 +392,10 @@ std::string number_text(double x) { return fmt::format("{}", x); }
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
+    if (c == '\n') {
+      out += "\\n";  // YAML's escape: the value stays on its one commented line
+      continue;
+    }
     if (c == '"' || c == '\\') out += '\\';
     out += c;
   }

@@ -181,6 +181,19 @@ TEST(CropFile, ParsedPresetHoldsTheFilesNumbersExactly) {
   EXPECT_EQ(find_preset("corn-kinect").crop_radius, 0.95);
 }
 
+TEST(CropFile, TextAndNumbersRoundTripExactly) {
+  Preset p = find_preset("corn-kinect");
+  p.description = "two \"quoted\" words: a colon, # a hash\nand a second line";
+  p.leaf.length = {0.1 + 0.2, 1.0 / 3.0};  // no short decimal form
+  p.rig.distance = 1e-3 * 1234.5678;
+  const Preset back = parse_crop_text(crop_file_text(p), "edited.yaml");
+  EXPECT_EQ(back.description, p.description);
+  EXPECT_EQ(back.leaf.length.lo, p.leaf.length.lo);
+  EXPECT_EQ(back.leaf.length.hi, p.leaf.length.hi);
+  EXPECT_EQ(back.rig.distance, p.rig.distance);
+  EXPECT_EQ(crop_file_text(back), crop_file_text(p));
+}
+
 TEST(CropFile, ResolvesANameOrAPath) {
   EXPECT_EQ(resolve_crop("corn-kinect").name, "corn-kinect");
   test::TempDir dir;
