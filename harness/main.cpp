@@ -13,6 +13,8 @@
 //   traitbench compare BASELINE CURRENT [--json] [--rope-file FILE] [--runtime] [--runtime-gate R]   (exit 1 when worse)
 //   traitbench audit [DIR] [--json] [--strict]
 //   traitbench history [--trait T] [--out DIR] [--repository DIR]
+//   traitbench select (--dataset DIR | --crop NAME [--count N]) --trait T[,T...] [--methods GLOB | --pipeline NAME]
+//                     [--rope X ...] [--out OUT] [--json] [--seed S] [--until-decided MAX] [--cluster file|group|none]
 // Exit status: 0 done (a method that declined its data is a result, not a
 // failure of the command); 1 unreadable input or a failed write; 2 usage.
 // This file only declares the commands and their options and dispatches;
@@ -153,6 +155,33 @@ int main(int argc, char** argv) {
   history_cmd->add_option("--out", ha.out, "output folder")->default_val("traitbench-history");
   history_cmd->add_option("--repository", ha.repository, "git checkout to read (default: the source folder of this binary)");
 
+  auto* select_cmd = app.add_subcommand(
+      "select", "which method to trust for a trait: every method on the same samples, paired, with what the data cannot decide");
+  SelectArgs sla;
+  auto* sel_dataset = select_cmd->add_option("--dataset", sla.dataset, "dataset folder with manifest.csv");
+  auto* sel_crop = select_cmd->add_option("--crop", sla.crop, "synthesise this crop (a preset name: traitbench list presets) into OUT/data");
+  sel_dataset->excludes(sel_crop);
+  select_cmd->add_option("--count", sla.count, "--crop: samples of the first batch (default: the preset's)")
+      ->check(CLI::Range(1, 100000));
+  select_cmd->add_option("--trait", sla.traits, "trait id(s), comma-separated (traitbench list traits)")->required();
+  auto* sel_methods = select_cmd->add_option("--methods", sla.methods, "comma-separated method id globs")->default_val("*");
+  select_cmd->add_option("--pipeline", sla.pipeline, "compare the methods of a pipeline, run on raw scans")->excludes(sel_methods);
+  select_cmd->add_option("--rope", sla.ropes,
+                         "region of practical equivalence with its unit, e.g. 1mm, 0.5cm2, 1deg, or leaf_area=0.5cm2 "
+                         "(repeatable; default per trait: traitbench list traits)");
+  select_cmd->add_option("--out", sla.out, "output folder")->default_val("traitbench-select");
+  select_cmd->add_flag("--json", sla.json, "print one JSON array, one object per trait");
+  select_cmd->add_option("--seed", sla.seed, "seed of the methods, the synthetic data and the bootstrap")->default_val("1");
+  select_cmd->add_option("--until-decided", sla.until_decided,
+                         "--crop: add seeded batches until the top pair of every trait is decided or this many samples")
+      ->check(CLI::Range(1, 100000));
+  select_cmd->add_option("--cluster", sla.cluster,
+                         "which samples are not independent: file (same scan file, default) | group (manifest group) | none")
+      ->default_val("file");
+  select_cmd->add_option("--jobs", sla.jobs, "parallel samples (0: all cores)")->default_val(0)->check(CLI::Range(0, 1024));
+  select_cmd->add_option("--bootstrap", sla.bootstrap, "bootstrap resamples of the paired intervals")
+      ->default_val(2000)->check(CLI::Range(0, 1000000));
+
   auto* audit_cmd = app.add_subcommand("audit", "recompute the papers' printed figures from their rows");
   AuditArgs aa;
   audit_cmd->add_option("dir", aa.dir, "folder of paper-table CSVs (default: ../shared/paper-tables)");
@@ -186,6 +215,10 @@ int main(int argc, char** argv) {
     }
     if (compare_cmd->parsed()) return compare_command(ca);
     if (audit_cmd->parsed()) return audit_command(aa);
+    if (select_cmd->parsed()) {
+      sla.command_line = command_line;
+      return select_command(sla);
+    }
     if (history_cmd->parsed()) return history_command(ha);
   } catch (const Error& e) {
     fmt::print(stderr, "traitbench: {}\n", e.what());

@@ -146,4 +146,90 @@ std::string plot_png(const PlotSpec& spec, const std::vector<PlotSeries>& series
   return encode_png(img);
 }
 
+std::string cd_diagram_png(const CdDiagramSpec& spec) {
+  const std::size_t n = spec.methods.size();
+  const std::size_t left_count = (n + 1) / 2;  // ranks drawn on the left
+  const int axis_y = 95, axis_x0 = spec.width * 3 / 10 + 20, axis_x1 = spec.width * 7 / 10 - 20;
+  const int bar_gap = 9, row_gap = 26;
+  const int rows_top = axis_y + 30 + bar_gap * static_cast<int>(spec.bars.size());
+  const int height = rows_top + row_gap * static_cast<int>(std::max<std::size_t>(left_count, 1)) + 50;
+  cv::Mat img(height, spec.width, CV_8UC3, cv::Scalar(255, 255, 255));
+
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const auto& m : spec.methods)
+    if (std::isfinite(m.position)) lo = std::min(lo, m.position), hi = std::max(hi, m.position);
+  if (!std::isfinite(lo)) lo = 0, hi = 1;
+  {
+    const double r = hi - lo, scale = std::max(std::abs(lo), std::abs(hi));
+    const double pad = r > 1e-9 * scale ? 0.08 * r : (scale > 0 ? 0.1 * scale : 1.0);
+    lo = std::max(0.0, lo - pad);  // losses are never negative
+    hi += pad;
+  }
+  const auto px = [&](double v) {
+    if (!std::isfinite(v)) return axis_x1;
+    return axis_x0 + static_cast<int>(std::lround((v - lo) / (hi - lo) * (axis_x1 - axis_x0)));
+  };
+  text(img, spec.title, {20, 30}, 0.6, 2);
+  // Axis with ticks, better (smaller loss) on the left.
+  cv::line(img, {axis_x0, axis_y}, {axis_x1, axis_y}, {40, 40, 40}, 2, cv::LINE_AA);
+  const double step = tick_step(hi - lo, 5);
+  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-12 * step; t += step) {
+    const int x = px(t);
+    cv::line(img, {x, axis_y - 6}, {x, axis_y}, {40, 40, 40}, 1, cv::LINE_AA);
+    const auto label = fmt::format("{:.4g}", std::abs(t) < 1e-12 * step ? 0.0 : t);
+    int base = 0;
+    const auto size = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, &base);
+    text(img, label, {x - size.width / 2, axis_y - 10}, 0.42);
+  }
+  {
+    int base = 0;
+    const auto size = cv::getTextSize(spec.axis_label, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &base);
+    text(img, spec.axis_label, {(axis_x0 + axis_x1) / 2 - size.width / 2, axis_y - 32}, 0.45, 1, {90, 90, 90});
+  }
+  if (spec.rope > 0 && std::isfinite(spec.rope) && spec.rope < 2 * (hi - lo)) {
+    // The ROPE as a scale bar at the axis' left end: differences shorter
+    // than it do not matter.
+    int base = 0;
+    const auto size = cv::getTextSize(spec.rope_label, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, &base);
+    const int x0 = 26 + size.width;
+    const int x1 = x0 + std::max(2, static_cast<int>(std::lround(spec.rope / (hi - lo) * (axis_x1 - axis_x0))));
+    text(img, spec.rope_label, {20, axis_y + 5}, 0.42, 1, {40, 39, 214});
+    cv::line(img, {x0, axis_y}, {x1, axis_y}, {40, 39, 214}, 3);
+    cv::line(img, {x0, axis_y - 5}, {x0, axis_y + 5}, {40, 39, 214}, 1);
+    cv::line(img, {x1, axis_y - 5}, {x1, axis_y + 5}, {40, 39, 214}, 1);
+  }
+  // Each method: a line from its place on the axis down to its row, then out to its label.
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& m = spec.methods[i];
+    const bool left = i < left_count;
+    const std::size_t row = left ? i : n - 1 - i;
+    const int y = rows_top + row_gap * static_cast<int>(row);
+    const int x = px(m.position);
+    const cv::Scalar colour = kPalette[i % std::size(kPalette)];
+    cv::line(img, {x, axis_y}, {x, y}, colour, 1, cv::LINE_AA);
+    const int end = left ? axis_x0 - 12 : axis_x1 + 12;
+    cv::line(img, {x, y}, {end, y}, colour, 1, cv::LINE_AA);
+    cv::circle(img, {x, axis_y}, 4, colour, cv::FILLED, cv::LINE_AA);
+    const std::string label = fmt::format("{}. {}", i + 1, m.label);
+    int base = 0;
+    const auto size = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.42, 1, &base);
+    text(img, label, {left ? std::max(2, end - 6 - size.width) : end + 6, y + 5}, 0.42);
+  }
+  // Bars of methods the data does not separate.
+  for (std::size_t k = 0; k < spec.bars.size(); ++k) {
+    const auto [a, b] = spec.bars[k];
+    if (a >= n || b >= n) continue;
+    int x0 = px(spec.methods[a].position), x1 = x0;
+    for (std::size_t i = a; i <= b; ++i) {
+      x0 = std::min(x0, px(spec.methods[i].position));
+      x1 = std::max(x1, px(spec.methods[i].position));
+    }
+    const int y = axis_y + 16 + bar_gap * static_cast<int>(k);
+    cv::line(img, {x0 - 6, y}, {x1 + 6, y}, {20, 20, 20}, 4);
+  }
+  text(img, "bars: ranks the data does not tell apart; label: method, score, median time per sample", {20, height - 15},
+       0.42, 1, {90, 90, 90});
+  return encode_png(img);
+}
+
 }  // namespace tb

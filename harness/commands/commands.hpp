@@ -101,6 +101,22 @@ struct CompareArgs {
 };
 int compare_command(const CompareArgs& args);
 
+// `select (--dataset DIR | --crop NAME [--count N]) --trait T[,T...]
+// [--methods GLOB | --pipeline NAME] [--rope X ...] [--out OUT] [--json]
+// [--seed S] [--until-decided MAX]` (harness/select.hpp): exit 0 done, 2
+// usage or unreadable input.
+struct SelectArgs {
+  std::string dataset, crop, traits, methods = "*", pipeline, out = "traitbench-select", seed = "1";
+  std::string cluster = "file";   // file | group | none
+  std::vector<std::string> ropes;  // "1mm", "leaf_area=0.5cm2"
+  int count = 0;                   // 0: the preset's
+  int until_decided = 0;           // 0: one batch
+  int jobs = 0, bootstrap = 2000;
+  bool json = false;
+  std::string command_line;
+};
+int select_command(const SelectArgs& args);
+
 // `history [--trait T] [--out DIR] [--repository DIR]`.
 struct HistoryArgs {
   std::string trait, out = "traitbench-history", repository;  // repository empty: the source folder
