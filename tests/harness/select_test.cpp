@@ -6,10 +6,13 @@
 // skipping them, leaves of four plants are resampled by plant; the ROPE
 // parser; the JSON fields. The statistics themselves are paired_stats', tested
 // against SciPy in paired_stats_test.cpp; here they are checked to be the ones
-// select uses.
+// select uses, and one whole decision (intervals, tests, Holm, failures,
+// sample size) is checked against tests/harness/oracles/select_oracle.py.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -312,6 +315,64 @@ TEST(Select, TheDiagramIsAPng) {
   const auto png = selection_png(select_methods(rows, {}, options_for()).front());
   ASSERT_GT(png.size(), 8u);
   EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
+
+// One decision against tests/harness/oracles/select_oracle.py (SciPy 1.10.1
+// for the tests and quantiles, the cluster bootstrap written out in Python
+// with its own MT19937-64 drawing the same seeded clusters), whose output
+// select_oracle.txt is copied here: 24 leaves of 6 plants, three methods,
+// method c failing on one leaf.
+namespace oracle {
+
+const std::vector<double> k_truth = {0.099662, 0.103156, 0.081611, 0.113198, 0.098612, 0.088195, 0.094743, 0.115247, 0.104504, 0.110718, 0.114063, 0.099389, 0.115985, 0.115529, 0.11838, 0.098597, 0.08758, 0.091043, 0.085449, 0.106733, 0.119415, 0.095601, 0.091906, 0.111375};
+const std::vector<double> k_est_a = {0.100351, 0.102822, 0.08322, 0.113174, 0.098526, 0.088752, 0.095025, 0.114088, 0.105311, 0.110944, 0.11321, 0.098846, 0.116686, 0.114652, 0.118138, 0.098058, 0.086333, 0.090702, 0.085696, 0.108036, 0.120872, 0.096424, 0.092743, 0.111677};
+const std::vector<double> k_est_b = {0.101446, 0.105572, 0.084483, 0.115629, 0.100848, 0.089585, 0.096491, 0.116653, 0.105864, 0.112439, 0.114846, 0.10103, 0.119476, 0.118368, 0.120858, 0.10176, 0.08881, 0.092925, 0.087226, 0.107984, 0.123111, 0.09981, 0.09602, 0.115066};
+const std::vector<double> k_est_c = {0.100719, 0.104125, 0.082147, 0.113927, 0.09781, 0.088294, 0.095019, 0.11629, 0.104876, 0.112278, 0.114732, 0.100857, 0.116759, 0.115678, 0.11851, 0.10074, 0.087777, 0.091028, 0.085779, 0.106602, 0.120863, 0.09578, 0.091953, 0.112608};
+constexpr std::size_t kFailedC = 17;
+struct Pair { const char *x, *y; std::size_t n; double delta, ci_low, ci_high, p, p_adjusted, p_failures, detect, equivalence; };
+const Pair kPairs[] = {
+    {"lw.a", "lw.b", 24, -0.0016468333333333317, -0.002347249999999999, -0.000984374999999998, 0.03125, 0.09375, 1.0, 7, std::numeric_limits<double>::infinity()},
+    {"lw.a", "lw.c", 23, -2.595652173913045e-05, -0.00023012500000000173, 0.0002624164285714311, 0.6875, 0.6875, 1.0, 68373.68301066656, 1.2091733625224594},
+    {"lw.b", "lw.c", 23, 0.0016254782608695634, 0.0009251249999999959, 0.0024143913043478253, 0.03125, 0.09375, 1.0, 7, std::numeric_limits<double>::infinity()},
+};
+}  // namespace oracle
+
+TEST(SelectOracle, OneDecisionMatchesTheIndependentImplementation) {
+  using namespace oracle;
+  std::vector<ResultRow> rows;
+  std::map<std::string, std::string> plant_of;
+  for (std::size_t i = 0; i < k_truth.size(); ++i) {
+    const std::string id = "p" + std::to_string(i / 4) + "_leaf_" + std::to_string(i % 4);
+    plant_of[id] = "plant_" + std::to_string(i / 4);
+    rows.push_back(row(id, "lw.a", k_truth[i], k_est_a[i]));
+    rows.push_back(row(id, "lw.b", k_truth[i], k_est_b[i]));
+    rows.push_back(row(id, "lw.c", k_truth[i], i == kFailedC ? std::nullopt : std::optional<double>(k_est_c[i])));
+  }
+  const auto s = select_methods(rows, plant_of, options_for()).front();
+  EXPECT_EQ(s.clusters, 6u);
+  for (const auto& o : kPairs) {
+    const auto* p = find_pair(s, o.x, o.y);
+    ASSERT_NE(p, nullptr) << o.x << " " << o.y;
+    const double sign = p->a == o.x ? 1.0 : -1.0;  // the oracle's d is loss(x) - loss(y)
+    EXPECT_EQ(p->n, o.n);
+    EXPECT_NEAR(sign * p->delta, o.delta, 1e-15) << o.x << " " << o.y;
+    EXPECT_NEAR(sign > 0 ? p->ci_low : -p->ci_high, o.ci_low, 1e-15) << o.x << " " << o.y;
+    EXPECT_NEAR(sign > 0 ? p->ci_high : -p->ci_low, o.ci_high, 1e-15) << o.x << " " << o.y;
+    EXPECT_NEAR(p->p, o.p, 1e-12);
+    EXPECT_NEAR(p->p_adjusted, o.p_adjusted, 1e-12);
+    EXPECT_NEAR(p->p_failures, o.p_failures, 1e-12);
+  }
+  // Ranks 1 and 2 are a and c: equivalent on what both measured, but c
+  // failed once, so undecided; the sample size is the oracle's for that pair.
+  ASSERT_FALSE(s.decided);
+  const auto& top = s.pairs.front();
+  const auto& o = kPairs[1];  // lw.a, lw.c
+  ASSERT_EQ(find_pair(s, o.x, o.y), &top) << top.a << " " << top.b;
+  EXPECT_EQ(top.accuracy, "equivalent");
+  EXPECT_NEAR(s.clusters_to_detect, o.detect, 1e-9 * o.detect);
+  EXPECT_NEAR(s.clusters_for_equivalence, o.equivalence, 1e-9 * o.equivalence);
+  EXPECT_EQ(s.more_clusters, 1.0);  // 2 in all for equivalence, 6 there already: at least 1 more
 }
 
 }  // namespace
