@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -138,7 +139,10 @@ void flip(SelectPair& p) {
   p.verdict = swapped_verdict(p.verdict);
 }
 
-std::string show(double si, const DisplayUnit& u, int digits = 3) { return format_significant(si * u.per_si, digits); }
+// "+ 0.0": a difference of exactly nothing is shown as 0, not -0.
+std::string show(double si, const DisplayUnit& u, int digits = 3) {
+  return format_significant(si * u.per_si + 0.0, digits);
+}
 
 std::string count_text(double clusters) {
   return std::isfinite(clusters) ? fmt::format("{}", static_cast<long long>(std::ceil(clusters))) : "no finite number";
@@ -348,24 +352,48 @@ TraitSelection decide(Trait trait, const LossTable& t, const SelectOptions& o) {
     out.advice = fmt::format("only {} measures {} here: nothing to compare", out.ranking[0].method, info.id);
     return out;
   }
-  const SelectPair& top = out.pairs.front();  // ranks 1 and 2
-  out.decided = top.verdict != "undecided";
+  // Methods equivalent to rank 1 are interchangeable with it; the question
+  // is whether rank 1 beats the best of the rest (the runner-up).
   const auto& r1 = out.ranking[0];
-  const auto& r2 = out.ranking[1];
-  if (top.verdict == "a_better") {
-    out.advice = fmt::format("use {} for {}: it is better than {} (rank 2): {}", top.a, info.id, top.b, top.reason);
-  } else if (top.verdict == "b_better") {
-    out.advice = fmt::format("{} is better than {} ({}); the verdicts contradict each other, see the pairs", top.b,
-                             top.a, top.reason);
-  } else if (top.verdict == "equivalent") {
-    out.advice = fmt::format("{} and {} are equivalent for {} within ±{} {} ({}); choose by runtime ({} vs {} s per "
-                             "sample) or failures ({} vs {})",
-                             top.a, top.b, info.id, show(out.rope, u), unit, top.reason,
-                             format_significant(r1.seconds_median, 2), format_significant(r2.seconds_median, 2),
-                             r1.n_failed, r2.n_failed);
+  const SelectPair* top = nullptr;
+  for (std::size_t k = 1; k < m && !top; ++k) {
+    const SelectPair* p = find_pair(out, r1.method, out.ranking[k].method);
+    if (p->verdict == "equivalent") out.equivalent_to_best.push_back(out.ranking[k].method);
+    else top = p;
+  }
+  std::string best = r1.method;
+  if (!out.equivalent_to_best.empty())
+    best += fmt::format(" (or, equivalent to it within ±{} {}: {})", show(out.rope, u), unit,
+                        fmt::format("{}", fmt::join(out.equivalent_to_best, ", ")));
+  const auto fastest = [&] {
+    const SelectRank* f = &r1;
+    for (const auto& r : out.ranking)
+      if (r.method == r1.method || std::find(out.equivalent_to_best.begin(), out.equivalent_to_best.end(), r.method) !=
+                                       out.equivalent_to_best.end())
+        if (r.seconds_median < f->seconds_median) f = &r;
+    return fmt::format("fastest of them: {}, {} s per sample", f->method, format_significant(f->seconds_median, 2));
+  };
+  if (!top) {
+    out.decided = true;
+    out.advice = fmt::format("all {} methods are equivalent for {} within ±{} {} ({}): choose by runtime ({}) or "
+                             "failures",
+                             m, info.id, show(out.rope, u), unit, out.rope_basis, fastest());
+    return out;
+  }
+  out.runner_up = top->b;
+  out.decided = top->verdict != "undecided";
+  const std::string choice = out.equivalent_to_best.empty() ? std::string() : "; " + fastest();
+  if (top->verdict == "a_better") {
+    out.advice = fmt::format("use {} for {}: better than {}, the best of the rest: {}{}", best, info.id, top->b,
+                             top->reason, choice);
+  } else if (top->verdict == "b_better") {
+    out.advice = fmt::format("{} is better than {} ({}); the verdicts contradict each other, see the pairs", top->b,
+                             top->a, top->reason);
   } else {
-    const Differences dd = differences(t, static_cast<std::size_t>(std::find(t.methods.begin(), t.methods.end(), top.a) - t.methods.begin()),
-                                       static_cast<std::size_t>(std::find(t.methods.begin(), t.methods.end(), top.b) - t.methods.begin()));
+    const auto index_of = [&](const std::string& id) {
+      return static_cast<std::size_t>(std::find(t.methods.begin(), t.methods.end(), id) - t.methods.begin());
+    };
+    const Differences dd = differences(t, index_of(top->a), index_of(top->b));
     const auto cm = cluster_means(dd.d, dd.cluster);
     const double mean = mean_of(cm), sd = sd_of(cm);
     // Telling them apart must pass Holm's first step (alpha over the number
@@ -392,8 +420,8 @@ TraitSelection decide(Trait trait, const LossTable& t, const SelectOptions& o) {
                                  ? count_text(out.clusters_for_equivalence)
                                  : std::string("none would suffice"),
                              show(out.rope, u), unit, show(mean, u), show(sd, u), unit);
-    out.advice = fmt::format("{} and {} (ranks 1 and 2) cannot be told apart on {} cluster(s) ({}); {}", top.a,
-                             top.b, cm.size(), top.reason, estimate);
+    out.advice = fmt::format("{} and {}, the best of the rest, cannot be told apart on {} cluster(s) ({}); {}", best,
+                             top->b, cm.size(), top->reason, estimate);
   }
   return out;
 }
@@ -544,7 +572,7 @@ std::string selection_markdown(const std::vector<TraitSelection>& selections, co
 - **Failures in the verdict**: per cluster, which of the two methods failed on more of its samples; McNemar's exact test (two-sided binomial at ½) on the clusters where they differ, Holm-corrected over the pairs. When that corrected p < {}, the method failing less is better, whatever its accuracy. Otherwise, when the two failed on different numbers of samples, the method failing more is never called better or equivalent: its advantage may come from the samples it skipped, so that verdict becomes `undecided`.
 - **Ranking**: by the mean loss over all scored samples with each failure charged the largest loss any compared method made on that sample (so skipping a hard sample never lowers a method's score), ties by fewer failures, then id; then reordered so that no method ranks above one its verdict calls better. MAE and MAPE in the table are over each method's own measured samples.
 - **Groups**: in rank order, a method joins the current group when its verdict against the group's first method is not `a_better`/`b_better`, else it starts the next group. Group 1 holds the methods the data does not separate from the first. The diagram's bars join runs of consecutive ranks with no such verdict among them (as in a critical-difference diagram).
-- **Decided**: the verdict of ranks 1 and 2 is not `undecided`. When it is, the **sample size** is estimated from the observed mean m and standard deviation s of the two methods' cluster-mean differences, at {:.0f} % power: to tell them apart, the clusters a paired z-test at level α = {} / (number of pairs) would need (Holm's first step; n = ((z₁₋α/₂ + z_power) s / |m|)²), and at least the smallest n at which an exact Wilcoxon test can reach that level (2 / 2ⁿ < α); to show them equivalent within ± ROPE, the clusters two one-sided z-tests at (1 − {}) / 2 would need (n = ((z₁₋α + z_power) s / (ROPE − |m|))²). The smaller of the two, minus the clusters there are (at least 1). It is an estimate from few clusters: treat it as the order of magnitude.
+- **Decided**: methods `equivalent` to rank 1 are interchangeable with it; the **runner-up** is the best-ranked method that is not. The trait is decided when the verdict of rank 1 against the runner-up is not `undecided` (or every method is equivalent to rank 1). When it is undecided, the **sample size** is estimated from the observed mean m and standard deviation s of the two methods' cluster-mean differences, at {:.0f} % power: to tell them apart, the clusters a paired z-test at level α = {} / (number of pairs) would need (Holm's first step; n = ((z₁₋α/₂ + z_power) s / |m|)²), and at least the smallest n at which an exact Wilcoxon test can reach that level (2 / 2ⁿ < α); to show them equivalent within ± ROPE, the clusters two one-sided z-tests at (1 − {}) / 2 would need (n = ((z₁₋α + z_power) s / (ROPE − |m|))²). The smaller of the two, minus the clusters there are (at least 1). It is an estimate from few clusters: treat it as the order of magnitude.
 - **Runtime**: the median wall time of a method's calls on the scored samples, seconds, loading excluded.
 )",
                    o.resamples, 100.0 * o.level, o.alpha, o.alpha, 100.0 * o.power, o.alpha, o.level);

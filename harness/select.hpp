@@ -39,10 +39,14 @@
 //               verdict against the group's first method is not *_better,
 //               else it starts the next group (group 1: the methods the data
 //               does not separate from the first);
-//   decided     the verdict of ranks 1 and 2 is not undecided (or there is
-//               only one method);
-//   sample size when undecided, from the observed mean and sd of the top
-//               pair's cluster-mean differences at 80 % power: to tell them
+//   decided     methods equivalent to rank 1 are interchangeable with it;
+//               the runner-up is the best-ranked method that is not, and the
+//               trait is decided when rank 1's verdict against it is not
+//               undecided (or every method is equivalent to rank 1, or there
+//               is only one);
+//   sample size when undecided, from the observed mean and sd of the
+//               cluster-mean differences of rank 1 and the runner-up, at
+//               80 % power: to tell them
 //               apart, clusters_to_detect at alpha / (number of pairs)
 //               (Holm's first step), and at least the n at which an exact
 //               Wilcoxon test can reach that level (2 / 2^n < alpha); to
@@ -109,7 +113,9 @@ struct TraitSelection {
   std::vector<SelectPair> pairs;    // every pair once, in rank order of a then b
   bool decided = false;
   std::string advice;
-  // Top pair undecided: clusters needed in all (detect, equivalence) and the
+  std::vector<std::string> equivalent_to_best;  // methods whose verdict against rank 1 is equivalent
+  std::string runner_up;                        // the best-ranked method that is not (empty: none)
+  // Rank 1 and the runner-up undecided: clusters needed in all (detect, equivalence) and the
   // estimate of how many more; NaN otherwise (infinity: no finite estimate).
   double clusters_to_detect = 0.0, clusters_for_equivalence = 0.0, more_clusters = 0.0;
   // CD-diagram bars: maximal runs of consecutive ranks (0-based, first and

@@ -101,6 +101,27 @@ TEST(Select, IdenticalMethodsAreEquivalentAndNeverRankedApart) {
   EXPECT_EQ(pa->verdict == "a_better" || pa->verdict == "b_better", pb->verdict == "a_better" || pb->verdict == "b_better");
 }
 
+TEST(Select, MethodsEquivalentToTheBestAreSetAsideAndTheRestDecides) {
+  // Twins at the top say nothing about the rest: the decision is rank 1
+  // against the best method that is not equivalent to it.
+  const auto twin = [](int i) -> std::optional<double> { return noise(10, i, 0.001); };
+  const auto rows = rows_of(20, {{"lw.twin_a", twin},
+                                 {"lw.twin_b", twin},
+                                 {"lw.worse", [](int i) -> std::optional<double> { return 0.01 + noise(11, i, 0.001); }}});
+  const auto s = select_methods(rows, {}, options_for()).front();
+  ASSERT_EQ(s.equivalent_to_best.size(), 1u);
+  EXPECT_EQ(s.runner_up, "lw.worse");
+  EXPECT_TRUE(s.decided);
+  EXPECT_NE(s.advice.find("lw.twin_a"), std::string::npos) << s.advice;
+  EXPECT_NE(s.advice.find("lw.twin_b"), std::string::npos) << s.advice;
+  EXPECT_NE(s.advice.find("better than lw.worse"), std::string::npos) << s.advice;
+  // All equivalent: decided, nothing left to tell apart.
+  const auto same = select_methods(rows_of(6, {{"lw.x", twin}, {"lw.y", twin}}), {}, options_for()).front();
+  EXPECT_TRUE(same.decided);
+  EXPECT_TRUE(same.runner_up.empty());
+  EXPECT_TRUE(std::isnan(same.more_clusters));
+}
+
 TEST(Select, AClearlyWorseMethodRanksBelowInAGroupOfItsOwn) {
   const auto good = [](std::uint64_t stream) {
     return [stream](int i) -> std::optional<double> { return noise(stream, i, 0.001); };
