@@ -420,8 +420,14 @@ TraitSelection decide(Trait trait, const LossTable& t, const SelectOptions& o) {
                                  ? count_text(out.clusters_for_equivalence)
                                  : std::string("none would suffice"),
                              show(out.rope, u), unit, show(mean, u), show(sd, u), unit);
-    out.advice = fmt::format("{} and {}, the best of the rest, cannot be told apart on {} cluster(s) ({}); {}", best,
-                             top->b, cm.size(), top->reason, estimate);
+    std::vector<std::string> group1;
+    for (const auto& r : out.ranking)
+      if (r.group == 1) group1.push_back(r.method);
+    out.advice = fmt::format("{} and {} cannot be told apart on {} cluster(s) ({}); {}. Meanwhile the data do not "
+                             "separate these from rank 1 (group 1): {}",
+                             best,
+                             out.equivalent_to_best.empty() ? top->b + " (rank 2)" : top->b + ", the best of the rest",
+                             cm.size(), top->reason, estimate, fmt::join(group1, ", "));
   }
   return out;
 }
@@ -540,11 +546,11 @@ std::string selection_text(const std::vector<TraitSelection>& selections) {
     std::size_t width = 6;
     for (const auto& r : sel.ranking) width = std::max(width, r.method.size());
     s += fmt::format("  {:>4} {:>5}  {:<{}} {:>5} {:>6} {:>10} {:>7} {:>10}\n", "rank", "group", "method", width, "n",
-                     "failed", fmt::format("MAE {}", u.name), "MAPE %", "s/sample");
+                     "failed", fmt::format("MAE {}", u.name), "MAPE %", "ms/sample");
     for (const auto& r : sel.ranking)
       s += fmt::format("  {:>4} {:>5}  {:<{}} {:>5} {:>6} {:>10} {:>7} {:>10}\n", r.rank, r.group, r.method, width, r.n,
-                       r.n_failed, show(r.mae, u, 4), format_significant(r.mape, 3),
-                       format_significant(r.seconds_median, 2));
+                       r.n_failed, show(r.mae, u), format_significant(r.mape, 3),
+                       format_significant(r.seconds_median * 1e3, 2));
     s += "  " + std::string(sel.decided ? "decided: " : "undecided: ") + sel.advice + "\n\n";
   }
   return s;
@@ -573,7 +579,7 @@ std::string selection_markdown(const std::vector<TraitSelection>& selections, co
 - **Ranking**: by the mean loss over all scored samples with each failure charged the largest loss any compared method made on that sample (so skipping a hard sample never lowers a method's score), ties by fewer failures, then id; then reordered so that no method ranks above one its verdict calls better. MAE and MAPE in the table are over each method's own measured samples.
 - **Groups**: in rank order, a method joins the current group when its verdict against the group's first method is not `a_better`/`b_better`, else it starts the next group. Group 1 holds the methods the data does not separate from the first. The diagram's bars join runs of consecutive ranks with no such verdict among them (as in a critical-difference diagram).
 - **Decided**: methods `equivalent` to rank 1 are interchangeable with it; the **runner-up** is the best-ranked method that is not. The trait is decided when the verdict of rank 1 against the runner-up is not `undecided` (or every method is equivalent to rank 1). When it is undecided, the **sample size** is estimated from the observed mean m and standard deviation s of the two methods' cluster-mean differences, at {:.0f} % power: to tell them apart, the clusters a paired z-test at level α = {} / (number of pairs) would need (Holm's first step; n = ((z₁₋α/₂ + z_power) s / |m|)²), and at least the smallest n at which an exact Wilcoxon test can reach that level (2 / 2ⁿ < α); to show them equivalent within ± ROPE, the clusters two one-sided z-tests at (1 − {}) / 2 would need (n = ((z₁₋α + z_power) s / (ROPE − |m|))²). The smaller of the two, minus the clusters there are (at least 1). It is an estimate from few clusters: treat it as the order of magnitude.
-- **Runtime**: the median wall time of a method's calls on the scored samples, seconds, loading excluded.
+- **Runtime**: the median wall time of a method's calls on the scored samples, loading excluded (shown in ms; seconds in `--json`).
 )",
                    o.resamples, 100.0 * o.level, o.alpha, o.alpha, 100.0 * o.power, o.alpha, o.level);
   for (std::size_t i = 0; i < selections.size(); ++i) {
@@ -585,13 +591,13 @@ std::string selection_markdown(const std::vector<TraitSelection>& selections, co
                      sel.scored, sel.clusters, sel.failed_by_all, show(sel.rope, u), u.name, sel.rope_basis);
     s += fmt::format("**{}** {}\n\n", sel.decided ? "Decided." : "Undecided.", sel.advice);
     if (i < plot_files.size() && !plot_files[i].empty()) s += fmt::format("![{}]({})\n\n", trait_id(sel.trait), plot_files[i]);
-    s += fmt::format("| rank | group | method | n | failed | MAE ({0}) | MAPE (%) | score ({0}) | s per sample |\n"
+    s += fmt::format("| rank | group | method | n | failed | MAE ({0}) | MAPE (%) | score ({0}) | ms per sample |\n"
                      "| ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n",
                      u.name);
     for (const auto& r : sel.ranking)
       s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.rank, r.group, r.method, r.n, r.n_failed,
-                       show(r.mae, u, 4), format_significant(r.mape, 3), show(r.charged_loss, u, 4),
-                       format_significant(r.seconds_median, 2));
+                       show(r.mae, u), format_significant(r.mape, 3), show(r.charged_loss, u),
+                       format_significant(r.seconds_median * 1e3, 2));
     s += "\n*score*: the ranking's key, the mean loss with each failure charged the sample's worst loss.\n\n";
     if (!sel.pairs.empty()) {
       s += fmt::format("| a | b | n | clusters | delta ({0}) | 95 % interval ({0}) | p | p Holm | failed a / b | "
