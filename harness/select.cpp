@@ -166,7 +166,17 @@ std::string reason_of(const SelectPair& p, const DisplayUnit& u, double rope, do
                        p.accuracy, acc, p.failed_a > p.failed_b ? p.a : p.b, std::max(p.failed_a, p.failed_b),
                        std::min(p.failed_a, p.failed_b));
   if (p.verdict == "equivalent") return fmt::format("interval within ±{} {}: {}", show(rope, u), u.name, acc);
-  if (p.verdict == "undecided") return fmt::format("neither within ±{} {} nor beyond noise: {}", show(rope, u), u.name, acc);
+  if (p.verdict == "undecided" && p.clusters >= 2 && (p.ci_high < 0 || p.ci_low > 0)) {
+    // The interval clears 0 but the test does not: say why, or a user reads
+    // "undecided" beside an interval far from zero as a contradiction.
+    const std::string floor = p.clusters <= 50 ? fmt::format("; on {} clusters no exact test goes below p = {}", p.clusters,
+                                                             format_significant(std::ldexp(2.0, -static_cast<int>(p.clusters)), 3))
+                                               : std::string();
+    return fmt::format("the interval lies beyond 0, but the Wilcoxon test is not significant after Holm{}: {}", floor,
+                       acc);
+  }
+  if (p.verdict == "undecided")
+    return fmt::format("the interval reaches both sides of 0 and beyond ±{} {}: {}", show(rope, u), u.name, acc);
   return acc;
 }
 
@@ -571,7 +581,7 @@ std::string selection_markdown(const std::vector<TraitSelection>& selections, co
 - **Failure**: a scored sample on which a method produced no value (it declined the data, threw, or the sample could not be read). A method's failures are `failed` in the ranking.
 - **Clusters**: samples that are not independent (the leaves of one plant) form one cluster; every interval and test resamples or counts clusters, never their members. How clusters were formed here is stated above.
 - **Paired difference** of a pair (a, b): d = loss(a) − loss(b) on the scored samples both measured; **delta** its mean (negative: a is closer to the truth).
-- **Interval**: cluster bootstrap, {} resamples, {:.0f} % percentile interval of delta; the resample of a cluster takes all its samples, and a resample's statistic is the mean of d over them. All pairs of a trait are resampled with the same seeded cluster indices (common random numbers), so two methods with identical losses get identical intervals. Seed: derived from --seed and the trait id.
+- **Interval**: cluster bootstrap, {} resamples, {:.0f} % percentile interval of delta (with few clusters, under about 10, a percentile interval is too narrow: `a_better` also needs the test, but `equivalent` rests on the interval alone, so read it with the number of clusters); the resample of a cluster takes all its samples, and a resample's statistic is the mean of d over them. All pairs of a trait are resampled with the same seeded cluster indices (common random numbers), so two methods with identical losses get identical intervals. Seed: derived from --seed and the trait id.
 - **Test**: two-sided Wilcoxon signed-rank test on the cluster means of d (zero differences dropped; exact null distribution up to 50 untied differences, else the normal approximation with the tie correction); **p_adjusted**: Holm's step-down correction over all pairs of the trait.
 - **ROPE** (region of practical equivalence): a difference of losses smaller than it does not matter in practice. Its value and basis per trait are given below; the default is the trait's `negligible` (`traitbench list traits`), `--rope` overrides it.
 - **Accuracy verdict**: `equivalent` when the whole interval lies within ± ROPE; `a_better` when the interval lies below 0 and p_adjusted < {}; `b_better` mirrored; `undecided` otherwise (also when fewer than 2 clusters were measured by both).
