@@ -144,6 +144,12 @@ std::string show(double si, const DisplayUnit& u, int digits = 3) {
   return format_significant(si * u.per_si + 0.0, digits);
 }
 
+// Milliseconds as a person reads them: 0.012, 4.7, 370 (not 3.7e+02).
+std::string show_ms(double seconds) {
+  const double ms = seconds * 1e3;
+  return std::isfinite(ms) && ms >= 100 ? format_fixed(ms, 0) : format_significant(ms, 2);
+}
+
 std::string count_text(double clusters) {
   return std::isfinite(clusters) ? fmt::format("{}", static_cast<long long>(std::ceil(clusters))) : "no finite number";
 }
@@ -560,7 +566,7 @@ std::string selection_text(const std::vector<TraitSelection>& selections) {
     for (const auto& r : sel.ranking)
       s += fmt::format("  {:>4} {:>5}  {:<{}} {:>5} {:>6} {:>10} {:>7} {:>10}\n", r.rank, r.group, r.method, width, r.n,
                        r.n_failed, show(r.mae, u), format_significant(r.mape, 3),
-                       format_significant(r.seconds_median * 1e3, 2));
+                       show_ms(r.seconds_median));
     s += "  " + std::string(sel.decided ? "decided: " : "undecided: ") + sel.advice + "\n\n";
   }
   return s;
@@ -607,7 +613,7 @@ std::string selection_markdown(const std::vector<TraitSelection>& selections, co
     for (const auto& r : sel.ranking)
       s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.rank, r.group, r.method, r.n, r.n_failed,
                        show(r.mae, u), format_significant(r.mape, 3), show(r.charged_loss, u),
-                       format_significant(r.seconds_median * 1e3, 2));
+                       show_ms(r.seconds_median));
     s += "\n*score*: the ranking's key, the mean loss with each failure charged the sample's worst loss.\n\n";
     if (!sel.pairs.empty()) {
       s += fmt::format("| a | b | n | clusters | delta ({0}) | 95 % interval ({0}) | p | p Holm | failed a / b | "
@@ -633,7 +639,7 @@ std::string selection_png(const TraitSelection& sel) {
   spec.axis_label = fmt::format("mean |error|, {} (a failure counts as the sample's worst error)", u.ascii);
   for (const auto& r : sel.ranking) {
     std::string label = fmt::format("{}  {} {}  {} ms", r.method, format_significant(r.charged_loss * u.per_si, 3),
-                                    u.ascii, format_significant(r.seconds_median * 1e3, 2));
+                                    u.ascii, show_ms(r.seconds_median));
     if (r.n_failed > 0) label += fmt::format("  failed {}/{}", r.n_failed, r.n + r.n_failed);
     spec.methods.push_back({label, r.charged_loss * u.per_si});
   }
