@@ -400,7 +400,8 @@ TraitSelection decide(Trait trait, const LossTable& t, const SelectOptions& o) {
   out.decided = top->verdict != "undecided";
   const std::string choice = out.equivalent_to_best.empty() ? std::string() : "; " + fastest();
   if (top->verdict == "a_better") {
-    out.advice = fmt::format("use {} for {}: better than {}, the best of the rest: {}{}", best, info.id, top->b,
+    out.advice = fmt::format("use {} for {}: better than {}: {}{}", best, info.id,
+                             out.equivalent_to_best.empty() ? top->b + " (rank 2)" : top->b + ", the best of the rest",
                              top->reason, choice);
   } else if (top->verdict == "b_better") {
     out.advice = fmt::format("{} is better than {} ({}); the verdicts contradict each other, see the pairs", top->b,

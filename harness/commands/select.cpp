@@ -167,12 +167,13 @@ int select_command(const SelectArgs& a) {
   for (const auto* m : methods) ids.push_back(m->id);
   context.push_back(fmt::format("methods compared: {}{}", fmt::join(ids, ", "),
                                 a.pipeline.empty() ? "" : fmt::format(" (the measures of pipeline {})", a.pipeline)));
-  context.push_back(a.cluster == "file"   ? "clusters (--cluster file): samples read from the same scan file are one "
+  const std::string cluster_line = a.cluster == "file" ? "clusters (--cluster file): samples read from the same scan file are one "
                                             "cluster (the leaves of one plant's labelled scan); every other sample "
                                             "stands alone"
                     : a.cluster == "group" ? "clusters (--cluster group): samples with the same manifest `group` are one "
                                              "cluster; a sample without a group stands alone"
-                                           : "clusters (--cluster none): every sample stands alone");
+                                           : "clusters (--cluster none): every sample stands alone";
+  context.push_back(cluster_line);
   context.push_back(fmt::format("seed {}, {} bootstrap resamples", seed, so.resamples));
 
   ReportContext ctx;
@@ -203,6 +204,9 @@ int select_command(const SelectArgs& a) {
   fmt::print("{}: {} samples x {} methods, {} result rows ({} failed), {:.2f} s\n\n",
              preset.empty() ? first.name : preset, run.samples, methods.size(), run.rows.size(), failed,
              run.wall_seconds);
+  if (!preset.empty())
+    for (const auto& l : data_lines) fmt::print("{}\n", l);
+  fmt::print("{}\n\n", cluster_line);  // what "clusters" below means
   fmt::print("{}", selection_text(selections));
   fmt::print("wrote {0}/select.md, {0}/select.json, {0}/plots/select_*.png and the run files ({0}/results.csv, "
              "report.md, run.json)\n",
