@@ -636,7 +636,7 @@ std::string selection_png(const TraitSelection& sel) {
   const DisplayUnit u = display_unit(sel.trait);
   CdDiagramSpec spec;
   spec.title = fmt::format("{}: ranking on {} samples, {} clusters ({})", trait_id(sel.trait), sel.scored, sel.clusters,
-                           sel.decided ? "decided" : "top two undecided");
+                           sel.decided ? "decided" : "rank 1 vs the best of the rest undecided");
   spec.axis_label = fmt::format("mean |error|, {} (a failure counts as the sample's worst error)", u.ascii);
   for (const auto& r : sel.ranking) {
     std::string label = fmt::format("{}  {} {}  {} ms", r.method, format_significant(r.charged_loss * u.per_si, 3),

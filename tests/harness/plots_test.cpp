@@ -52,3 +52,36 @@ TEST(Plots, PointsAreDrawnInTheSeriesColour) {
   cv::absdiff(blank, drawn, diff);
   EXPECT_GT(cv::countNonZero(diff.reshape(1)), 50);
 }
+
+TEST(Plots, RankingDiagramsDrawEveryShapeOfRanking) {
+  const std::vector<std::vector<CdMethod>> cases{
+      {},
+      {{"only", 1.0}},
+      {{"a", 2.0}, {"b", 2.0}, {"c", 2.0}},
+      {{"a", 0.0}, {"b", NAN}, {"c", INFINITY}},
+      {{"a", 1e-9}, {"b", 1e3}, {"c", 1e6}, {"d", 1e9}, {"e", 1e12}},
+  };
+  for (const auto& c : cases) {
+    CdDiagramSpec spec;
+    spec.title = "t";
+    spec.methods = c;
+    spec.bars = {{0, 1}, {3, 9}};  // the second reaches past the methods: skipped
+    spec.rope = 1.0;
+    spec.rope_label = "ROPE 1";
+    const cv::Mat img = decode(cd_diagram_png(spec));
+    ASSERT_FALSE(img.empty());
+    EXPECT_EQ(img.cols, spec.width);
+  }
+}
+
+TEST(Plots, RankingDiagramsDrawTheBarsOfMethodsNotSeparated) {
+  CdDiagramSpec spec;
+  spec.methods = {{"a", 1.0}, {"b", 2.0}, {"c", 9.0}};
+  const cv::Mat without = decode(cd_diagram_png(spec));
+  spec.bars = {{0, 1}};
+  const cv::Mat with = decode(cd_diagram_png(spec));
+  ASSERT_EQ(without.size(), with.size() - cv::Size(0, 9));  // one bar row more
+  cv::Mat diff;
+  cv::absdiff(without(cv::Rect(0, 0, with.cols, 120)), with(cv::Rect(0, 0, with.cols, 120)), diff);
+  EXPECT_GT(cv::countNonZero(diff.reshape(1)), 50);
+}
