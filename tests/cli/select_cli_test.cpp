@@ -76,6 +76,22 @@ TEST(SelectCli, OnACropTheGeodesicTwinsAreEquivalentAndTheRunFilesAreWritten) {
   EXPECT_EQ(a, b);
 }
 
+TEST(SelectCli, APipelinesMethodsAreComparedWithTheRopeAsTyped) {
+  const fs::path out = tb::test::process_scratch().path() / "select_pipeline";
+  fs::remove_all(out);
+  const auto r = run_cli(fmt::format("select --crop eggplant-kinect --count 4 --pipeline eggplant-lw --trait leaf_width "
+                                     "--rope 2mm --bootstrap 200 --json --out '{}'",
+                                     out.string()));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto t = nlohmann::json::parse(r.out)[0];
+  EXPECT_EQ(t["trait"], "leaf_width");
+  EXPECT_DOUBLE_EQ(t["rope"].get<double>(), 2e-3);
+  ASSERT_GE(t["ranking"].size(), 2u);
+  for (const auto& m : t["ranking"]) EXPECT_EQ(m["method"].get<std::string>().rfind("lw.", 0), 0u) << m.dump();
+  EXPECT_TRUE(fs::exists(out / "results.csv"));
+  EXPECT_NE(tb::test::read_file(out / "select.md").find("the measures of pipeline eggplant-lw"), std::string::npos);
+}
+
 TEST(SelectCli, UntilDecidedSynthesisesSeededBatchesUntilTheTopPairIsDecided) {
   // pca_box against cutting_plane: far apart, but three leaves cannot show it
   // (an exact Wilcoxon test on 3 samples never goes below p = 0.25).
