@@ -25,10 +25,9 @@ std::string_view unit_name(LengthUnit unit) noexcept {
 }
 
 LengthUnit parse_length_unit(std::string_view text) {
-  if (text == "m" || text == "metre" || text == "meter" || text == "metres" || text == "meters")
-    return LengthUnit::Metre;
-  if (text == "cm" || text == "centimetre" || text == "centimeter") return LengthUnit::Centimetre;
-  if (text == "mm" || text == "millimetre" || text == "millimeter") return LengthUnit::Millimetre;
+  if (text == "m") return LengthUnit::Metre;
+  if (text == "cm") return LengthUnit::Centimetre;
+  if (text == "mm") return LengthUnit::Millimetre;
   fail_usage("unknown length unit '" + std::string(text) + "' (known: m, cm, mm)");
 }
 

@@ -17,7 +17,8 @@ enum class LengthUnit { Metre, Centimetre, Millimetre };
 // "m", "cm", "mm".
 [[nodiscard]] std::string_view unit_name(LengthUnit unit) noexcept;
 
-// Parses "m", "cm", "mm" (also "metre"/"meter" spellings); throws tb::Error
+// Parses "m", "cm", "mm", and nothing else (not "metres", "Millimeter"...:
+// one spelling per unit, the one every message names); throws tb::Error
 // (Usage) naming the text and the accepted values otherwise.
 [[nodiscard]] LengthUnit parse_length_unit(std::string_view text);
 

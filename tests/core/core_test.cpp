@@ -53,6 +53,16 @@ TEST(CoreUnits, ParseAndScale) {
   EXPECT_EQ(parse_length_unit("mm"), LengthUnit::Millimetre);
   EXPECT_DOUBLE_EQ(metres_per(LengthUnit::Centimetre), 0.01);
   EXPECT_THROW((void)parse_length_unit("inch"), Error);
+  // One spelling per unit, the one the message lists (issue 14: "metres"
+  // was accepted while the message said only m, cm or mm are).
+  for (const char* longer : {"metres", "meter", "millimetre", "centimeter", "M", "MM", " m"}) {
+    try {
+      (void)parse_length_unit(longer);
+      ADD_FAILURE() << longer << " accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("known: m, cm, mm"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(CoreGeometry, ValidateCatchesAttributeMismatch) {
