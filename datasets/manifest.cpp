@@ -19,20 +19,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::set<std::string>& known_columns() {
-  static const std::set<std::string> cols{"sample_id", "path",   "level",  "unit",
-                                          "label",     "label_column", "species", "sensor", "group",
-                                          "up",        "true_mesh", "views", "keypoint_base", "keypoint_tip",
-                                          "keypoint_width_left", "keypoint_width_right"};
-  return cols;
-}
+// A bad cell: a tb::Error (Input) with the usual message that also keeps
+// its parts, so that read_dataset can collect it instead (ManifestProblem).
+struct RowError : Error {
+  ManifestProblem problem;
+  RowError(const std::string& message, ManifestProblem p) : Error(Kind::Input, message), problem(std::move(p)) {}
+};
 
 struct RowContext {
   const fs::path& manifest;
   std::size_t line;
   [[noreturn]] void bad(const std::string& column, const std::string& value, const std::string& why) const {
-    fail_input(fmt::format("manifest: {}: line {}: column {} = '{}': {}", manifest.string(), line, column,
-                           value, why));
+    throw RowError(fmt::format("manifest: {}: line {}: column {} = '{}': {}", manifest.string(), line, column,
+                               value, why),
+                   {line, column, value, why});
   }
 };
 
@@ -59,6 +59,14 @@ int parse_label(const RowContext& ctx, const std::string& column, const std::str
 std::string vec3_text(const Vec3& v) { return fmt::format("{:.17g} {:.17g} {:.17g}", v.x(), v.y(), v.z()); }
 
 }  // namespace
+
+const std::set<std::string>& known_manifest_columns() {
+  static const std::set<std::string> cols{"sample_id", "path",   "level",  "unit",
+                                          "label",     "label_column", "species", "sensor", "group",
+                                          "up",        "true_mesh", "views", "keypoint_base", "keypoint_tip",
+                                          "keypoint_width_left", "keypoint_width_right"};
+  return cols;
+}
 
 void keep_label(Sample& sample, int label) {
   if (!sample.cloud.has_labels())
@@ -123,7 +131,9 @@ Sample SampleSource::load() const {
   return s;
 }
 
-Dataset read_dataset(const fs::path& dir) {
+Dataset read_dataset(const fs::path& dir) { return read_dataset(dir, nullptr); }
+
+Dataset read_dataset(const fs::path& dir, std::vector<ManifestProblem>* problems) {
   const fs::path manifest = dir / "manifest.csv";
   if (!fs::is_directory(dir)) fail_input(fmt::format("dataset: {}: not a directory", dir.string()));
   if (!fs::exists(manifest)) fail_input(fmt::format("dataset: {}: no manifest.csv", dir.string()));
@@ -145,7 +155,7 @@ Dataset read_dataset(const fs::path& dir) {
   for (std::size_t c = 0; c < table.header.size(); ++c) {
     const auto& h = table.header[c];
     if (auto t = find_trait(h)) trait_cols.emplace_back(static_cast<int>(c), *t);
-    else if (!known_columns().count(h)) ds.ignored_columns.push_back(h);
+    else if (!known_manifest_columns().count(h)) ds.ignored_columns.push_back(h);
   }
   std::set<std::string> ids;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -155,59 +165,65 @@ Dataset read_dataset(const fs::path& dir) {
       const int c = table.column(col);
       return c < 0 ? std::string() : row[static_cast<std::size_t>(c)];
     };
-    SampleSource src;
-    Sample& m = src.meta;
-    m.id = get("sample_id");
-    if (m.id.empty()) ctx.bad("sample_id", m.id, "empty sample id");
-    if (!ids.insert(m.id).second) ctx.bad("sample_id", m.id, "duplicate sample id");
-    const std::string rel = get("path"), views = get("views");
-    if (!views.empty()) src.views = fs::path(views).is_absolute() ? fs::path(views) : dir / views;
-    if (rel.empty() && views.empty()) ctx.bad("path", rel, "empty path (and no views)");
-    if (!rel.empty()) src.path = fs::path(rel).is_absolute() ? fs::path(rel) : dir / rel;
-    const std::string level = get("level"), unit = get("unit");
-    if (level != "leaf" && level != "plant") ctx.bad("level", level, "expected leaf or plant");
-    m.level = parse_level(level);
     try {
-      m.source_unit = parse_length_unit(unit);
-    } catch (const Error&) {
-      ctx.bad("unit", unit, "expected m, cm or mm");
-    }
-    if (auto l = get("label"); !l.empty()) {
-      if (rel.empty()) ctx.bad("label", l, "a label selects points of `path`, which is empty");
-      src.label = parse_label(ctx, "label", l);
-    }
-    if (auto c = get("label_column"); !c.empty()) {
-      src.label_column = parse_label(ctx, "label_column", c);
-      if (*src.label_column < 0) ctx.bad("label_column", c, "columns count from 0");
-    }
-    if (auto mesh = get("true_mesh"); !mesh.empty())
-      src.true_mesh = fs::path(mesh).is_absolute() ? fs::path(mesh) : dir / mesh;
-    m.species = get("species");
-    m.sensor = get("sensor");
-    m.group = get("group");
-    if (auto up = get("up"); !up.empty()) {
+      SampleSource src;
+      Sample& m = src.meta;
+      m.id = get("sample_id");
+      if (m.id.empty()) ctx.bad("sample_id", m.id, "empty sample id");
+      if (!ids.insert(m.id).second) ctx.bad("sample_id", m.id, "duplicate sample id");
+      const std::string rel = get("path"), views = get("views");
+      if (!views.empty()) src.views = fs::path(views).is_absolute() ? fs::path(views) : dir / views;
+      if (rel.empty() && views.empty()) ctx.bad("path", rel, "empty path (and no views)");
+      if (!rel.empty()) src.path = fs::path(rel).is_absolute() ? fs::path(rel) : dir / rel;
+      const std::string level = get("level"), unit = get("unit");
+      if (level != "leaf" && level != "plant") ctx.bad("level", level, "expected leaf or plant");
+      m.level = parse_level(level);
       try {
-        m.frame.up = parse_direction(up, "up");
-      } catch (const Error& e) {
-        ctx.bad("up", up, e.what());
+        m.source_unit = parse_length_unit(unit);
+      } catch (const Error&) {
+        ctx.bad("unit", unit, "expected m, cm or mm");
       }
+      if (auto l = get("label"); !l.empty()) {
+        if (rel.empty()) ctx.bad("label", l, "a label selects points of `path`, which is empty");
+        src.label = parse_label(ctx, "label", l);
+      }
+      if (auto c = get("label_column"); !c.empty()) {
+        src.label_column = parse_label(ctx, "label_column", c);
+        if (*src.label_column < 0) ctx.bad("label_column", c, "columns count from 0");
+      }
+      if (auto mesh = get("true_mesh"); !mesh.empty())
+        src.true_mesh = fs::path(mesh).is_absolute() ? fs::path(mesh) : dir / mesh;
+      m.species = get("species");
+      m.sensor = get("sensor");
+      m.group = get("group");
+      if (auto up = get("up"); !up.empty()) {
+        try {
+          m.frame.up = parse_direction(up, "up");
+        } catch (const Error& e) {
+          ctx.bad("up", up, e.what());
+        }
+      }
+      const auto key = [&](const char* col, std::optional<Vec3>& dst) {
+        if (auto t = get(col); !t.empty()) dst = parse_vec3(ctx, col, t);
+      };
+      key("keypoint_base", m.key_points.base);
+      key("keypoint_tip", m.key_points.tip);
+      key("keypoint_width_left", m.key_points.width_left);
+      key("keypoint_width_right", m.key_points.width_right);
+      for (const auto& [c, trait] : trait_cols) {
+        const auto& text = row[static_cast<std::size_t>(c)];
+        if (text.empty()) continue;
+        const double v = parse_number(ctx, std::string(trait_id(trait)), text);
+        if (v < 0.0) ctx.bad(std::string(trait_id(trait)), text, "truth values are non-negative");
+        m.truth[trait] = v;
+      }
+      m.source_path = src.path.empty() ? src.views.string() : src.path.string();
+      ds.samples.push_back(std::move(src));
+      ds.lines.push_back(ctx.line);
+    } catch (const RowError& e) {
+      if (!problems) throw;
+      problems->push_back(e.problem);
     }
-    const auto key = [&](const char* col, std::optional<Vec3>& dst) {
-      if (auto t = get(col); !t.empty()) dst = parse_vec3(ctx, col, t);
-    };
-    key("keypoint_base", m.key_points.base);
-    key("keypoint_tip", m.key_points.tip);
-    key("keypoint_width_left", m.key_points.width_left);
-    key("keypoint_width_right", m.key_points.width_right);
-    for (const auto& [c, trait] : trait_cols) {
-      const auto& text = row[static_cast<std::size_t>(c)];
-      if (text.empty()) continue;
-      const double v = parse_number(ctx, std::string(trait_id(trait)), text);
-      if (v < 0.0) ctx.bad(std::string(trait_id(trait)), text, "truth values are non-negative");
-      m.truth[trait] = v;
-    }
-    m.source_path = src.path.empty() ? src.views.string() : src.path.string();
-    ds.samples.push_back(std::move(src));
   }
   return ds;
 }

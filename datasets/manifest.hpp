@@ -21,6 +21,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,10 @@ struct SampleSource {
   [[nodiscard]] Sample load() const;
 };
 
+// The manifest columns read_dataset knows besides the trait ids (the
+// required ones, label, label_column, up, key points, ...).
+[[nodiscard]] const std::set<std::string>& known_manifest_columns();
+
 // Keeps only the points whose label is `label` (one organ of a labelled
 // multi-organ file) and drops the mesh, which belongs to the whole file.
 // Throws tb::Error (Input) naming the sample's file when it has no labels or
@@ -63,13 +68,25 @@ struct Dataset {
   std::string name;                       // folder name, or "builtin"
   std::filesystem::path root;
   std::vector<SampleSource> samples;
+  std::vector<std::size_t> lines;         // manifest line (1-based) of each sample; empty for in-memory sets
   std::vector<std::string> ignored_columns;
 };
 
+// A manifest cell read_dataset refuses: its line (1-based), column, the
+// value as written, and why.
+struct ManifestProblem {
+  std::size_t line = 0;
+  std::string column, value, why;
+};
+
 // Throws tb::Error (Input) naming the manifest, the line and the value on a
-// missing required column, an unknown level or unit, a duplicate sample_id,
-// an unparsable number, a negative or non-finite truth value.
+// missing required column, an unknown level or unit (only m, cm, mm), a
+// duplicate sample_id, an unparsable number, a negative or non-finite truth
+// value. With `problems`, a bad row is recorded there and left out instead
+// (`traitbench check` reports every one); the manifest itself (missing,
+// unreadable, a required column missing or a column named twice) still throws.
 [[nodiscard]] Dataset read_dataset(const std::filesystem::path& dir);
+[[nodiscard]] Dataset read_dataset(const std::filesystem::path& dir, std::vector<ManifestProblem>* problems);
 
 // Wraps in-memory samples (the built-in data) as a dataset.
 [[nodiscard]] Dataset dataset_from_samples(std::string name, std::vector<Sample> samples);

@@ -4,6 +4,8 @@
 //   traitbench run [--dataset DIR] [--methods GLOB[,GLOB...]] [--out OUT] [--jobs N] [--seed S]
 //                  [--set [ID:]key=value ...] [--shard i/N]
 //   traitbench run --pipeline NAME --dataset DIR [--out OUT] [--jobs N] [--seed S] [--set [ID:]key=value ...]
+//                  [--no-check]
+//   traitbench check --dataset DIR [--extents]   (exit 1 when errors were found, 2 when unreadable)
 //   traitbench merge --out OUT [--dataset DIR] SHARD_OUT...
 //   traitbench synth --preset NAME [--count N] [--seed S] --out DIR [--sensor kinect_v2|sr4000|mvs|ideal]
 //                    [--write-meshes] [--write-views] [--jobs N] [--plant-cloud scene|organs]
@@ -72,6 +74,12 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--bootstrap", ra.bootstrap, "bootstrap resamples for the intervals")
       ->default_val(2000)
       ->check(CLI::Range(0, 1000000));
+  run_cmd->add_flag("--no-check", ra.no_check, "skip the dataset checks of `traitbench check` (run even on errors)");
+
+  auto* check_cmd = app.add_subcommand("check", "find what would silently give wrong answers in a dataset, before a run");
+  CheckArgs cka;
+  check_cmd->add_option("--dataset", cka.dataset, "dataset folder with manifest.csv")->required();
+  check_cmd->add_flag("--extents", cka.extents, "also print each sample's points and bounding box");
 
   auto* merge_cmd = app.add_subcommand("merge", "join the outputs of sharded runs and summarise them as one run");
   MergeArgs mga;
@@ -173,6 +181,7 @@ int main(int argc, char** argv) {
       ra.command_line = command_line;
       return run_command(ra);
     }
+    if (check_cmd->parsed()) return check_command(cka);
     if (merge_cmd->parsed()) {
       mga.command_line = command_line;
       return merge_command(mga);

@@ -43,9 +43,23 @@ struct RunArgs {
   std::string seed = "1";
   std::string shard = "0/1";
   int bootstrap = 2000;
+  bool no_check = false;     // skip check_dataset_or_stop
   std::string command_line;  // as typed, for the report
 };
 int run_command(const RunArgs& args);
+
+// `check --dataset DIR [--extents]` (datasets/check.hpp): prints each
+// finding; exit 0 clean or warnings only, 1 errors, 2 no dataset to check.
+struct CheckArgs {
+  std::string dataset;
+  bool extents = false;  // also each sample's points and bounding box
+};
+int check_command(const CheckArgs& args);
+
+// What `run` and `select` do before any work: the checks of `check`,
+// warnings printed on stderr, and on an error a tb::Error (Input) listing
+// every error (the command exits 1). Nothing when `no_check`.
+void check_dataset_or_stop(const std::filesystem::path& dir, bool no_check);
 
 // `merge --out OUT [--dataset DIR] SHARD_OUT...`.
 struct MergeArgs {

@@ -93,6 +93,7 @@ int run_pipeline_command(const RunArgs& a) {
     if (const Method* method = builtin_methods().find(m.method)) targets.push_back({m.method, &method->options});
   opts.settings = parse_sets(a.sets, targets, [](const std::string&) {},
                              fmt::format("no stage or method of pipeline {}", p.name));
+  check_dataset_or_stop(a.dataset, a.no_check);
   const Dataset ds = read_announced(a.dataset);
   const auto result = run_pipeline(p, ds, opts);
   ReportContext ctx = report_context(fmt::format("traitbench pipeline {}: {}", p.name, ds.name), a, opts.seed);
@@ -129,6 +130,7 @@ int run_command(const RunArgs& a) {
   std::vector<SetTarget> targets;
   for (const auto* m : methods) targets.push_back({m->id, &m->options});
   opts.settings = parse_sets(a.sets, targets, [&](const std::string& id) { (void)reg.get(id); }, "no selected method");
+  if (!a.dataset.empty()) check_dataset_or_stop(a.dataset, a.no_check);
   const Dataset ds = a.dataset.empty()
                          ? dataset_from_samples("builtin-analytic-leaves", builtin_leaf_set(opts.seed))
                          : read_announced(a.dataset);

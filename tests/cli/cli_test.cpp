@@ -166,7 +166,13 @@ TEST(Cli, RunOnADatasetWithABadSampleKeepsTheOthers) {
   std::ofstream(dir / "manifest.csv") << "sample_id,path,level,unit,leaf_length,leaf_width\n"
                                          "good,good.xyz,leaf,mm,0.04,0.02\nbad,bad.ply,leaf,m,0.1,0.05\n";
   const auto out = scratch() / "ds_out";
-  const auto r = run_cli("run --dataset " + dir.string() + " --methods 'lw.*' --out " + out.string() + " --bootstrap 100");
+  // The check stops a run on the unreadable file; --no-check shows that a
+  // run past it still keeps the good sample.
+  const auto checked = run_cli("run --dataset " + dir.string() + " --methods 'lw.*' --out " + out.string());
+  EXPECT_EQ(checked.code, 1);
+  EXPECT_NE(checked.err.find("bad.ply"), std::string::npos) << checked.err;
+  const auto r = run_cli("run --dataset " + dir.string() + " --methods 'lw.*' --out " + out.string() +
+                         " --bootstrap 100 --no-check");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto results = slurp(out / "results.csv");
   EXPECT_NE(results.find("good,lw.pca_box,leaf_length,0.04,0.04"), std::string::npos) << results;
@@ -286,7 +292,10 @@ TEST_F(CliRealFiles, LabelledMaizePlantsRunThroughAManifest) {
   manifest += fmt_args("absent,{},leaf,m,99,maize\n", plant.string());
   std::ofstream(dir / "manifest.csv") << manifest;
   const auto out = scratch() / "maize_out";
-  const auto r = run_cli(fmt_args("run --dataset {} --methods 'lw.pca_box' --out {} --bootstrap 50", dir.string(), out.string()));
+  EXPECT_EQ(run_cli(fmt_args("run --dataset {} --methods 'lw.pca_box' --out {}", dir.string(), out.string())).code, 1)
+      << "the check finds label 99";
+  const auto r = run_cli(
+      fmt_args("run --dataset {} --methods 'lw.pca_box' --out {} --bootstrap 50 --no-check", dir.string(), out.string()));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto results = slurp(out / "results.csv");
   for (int leaf = 1; leaf <= 4; ++leaf)
