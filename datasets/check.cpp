@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fmt/format.h>
 #include <limits>
 #include <map>
@@ -427,7 +428,7 @@ CheckReport check_dataset(const fs::path& dir) {
           Severity::Error, "unit_conflict", i, "unit", std::string(unit_name(src.meta.source_unit)),
           fmt::format("line {} reads the same file in {}", u->second.second, unit_name(u->second.first)),
           "a file has one unit: give every row of it the same"));
-      continue;
+      // Still checked in its own unit: the other findings say which is right.
     }
     const auto [s, fresh] =
         selection_line.try_emplace({path, src.label.value_or(std::numeric_limits<int>::min()), src.meta.level}, ds.lines[i]);
@@ -452,9 +453,6 @@ CheckReport check_dataset(const fs::path& dir) {
     for (auto& f : outcomes[i].findings) report.findings.push_back(std::move(f));
     if (outcomes[i].extent) report.extents.push_back(*outcomes[i].extent);
   }
-  std::stable_sort(report.findings.begin(), report.findings.end(),
-                   [](const CheckFinding& a, const CheckFinding& b) { return a.line < b.line; });
-
   // Dataset-wide: columns.
   for (const auto& column : ds.ignored_columns) {
     std::string nearest;
@@ -492,6 +490,10 @@ CheckReport check_dataset(const fs::path& dir) {
                                  fmt::format("all {} values of {} are at most pi/2 = 1.5708: radians?", angles.size(), id),
                                  "angles are in degrees: multiply radians by 180/pi"});
   }
+  // By manifest line; findings about the manifest as a whole (line 0) last.
+  std::stable_sort(report.findings.begin(), report.findings.end(), [](const CheckFinding& a, const CheckFinding& b) {
+    return (a.line == 0 ? SIZE_MAX : a.line) < (b.line == 0 ? SIZE_MAX : b.line);
+  });
   return report;
 }
 

@@ -84,7 +84,7 @@ struct CheckReport {
   std::filesystem::path manifest;
   std::size_t rows = 0;   // manifest rows
   std::size_t files = 0;  // distinct files read
-  std::vector<CheckFinding> findings;   // manifest order, dataset-wide ones last
+  std::vector<CheckFinding> findings;   // by manifest line; the manifest as a whole (line 0) last
   std::vector<SampleExtent> extents;    // rows whose geometry was read, manifest order
   [[nodiscard]] std::size_t errors() const noexcept;
   [[nodiscard]] std::size_t warnings() const noexcept;
