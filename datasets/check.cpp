@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fmt/format.h>
@@ -198,7 +199,8 @@ struct Checker {
         const double si = value * std::pow(metres_per(u), power);
         if (ratio > r->error_high && fits(si, extent))
           advice += fmt::format("{}if it was typed in {}, write {} (truth is in SI: {})", advice.empty() ? "" : "; ",
-                                typed_unit(u, power), format_significant(si, 6), si_unit(info.quantity));
+                                typed_unit(u, power), format_significant(si, 6),
+                                std::array{"", "m", "m²", "m³"}[static_cast<std::size_t>(power)]);
       }
       for (LengthUnit u : kUnits) {
         if (u == src.meta.source_unit) continue;
