@@ -108,11 +108,19 @@ int select_command(const SelectArgs& a) {
       crop = crop_preset(a.crop);
       preset = crop->name;
     }
-    else first = read_dataset(a.dataset);
   } catch (const Error& e) {
     fmt::print(stderr, "traitbench: {}\n", e.what());
     return 2;
   }
+  try {
+    if (!crop) first = read_dataset(a.dataset);
+  } catch (const Error& e) {
+    fmt::print(stderr, "traitbench: {}\n", e.what());
+    return 2;
+  }
+  // A readable dataset is checked before any work, as `run` does: an error
+  // that would silently give wrong answers stops it (exit 1).
+  if (!crop) check_dataset_or_stop(a.dataset, a.no_check);
 
   // The samples: the dataset, or the crop's first batch (the seed as typed,
   // so that `synth --preset P --seed S` writes the same data).
