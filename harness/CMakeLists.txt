@@ -34,7 +34,8 @@ add_custom_command(OUTPUT ${TB_EMBEDDED_SOURCE}
 
 tb_library(tb_harness ${TB_HARNESS_SOURCES} ${TB_EMBEDDED_SOURCE})
 target_link_libraries(tb_harness PUBLIC tb_core tb_methods tb_datasets tb_synthetic
-  PRIVATE fmt::fmt nlohmann_json::nlohmann_json TBB::tbb Boost::headers
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt TBB::tbb Boost::headers
           opencv_core opencv_imgproc PNG::PNG yaml-cpp tb_vega)
 
 add_executable(traitbench main.cpp)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <new>
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -33,9 +34,15 @@ MethodOutcome run_one(const Method& method, const Sample& sample, const MethodCa
         out.ok = false;
         out.error = fmt::format("{}: produced a non-finite {} ({})", method.id, trait_id(trait), value);
       }
+  } catch (const std::bad_alloc&) {
+    out.ok = false;
+    out.failure = Failure::Memory;
+    out.error = method.id + ": out of memory (std::bad_alloc)";
   } catch (const std::exception& e) {
+    out.ok = false;
     out.error = with_owner(method.id, e.what());
   } catch (...) {
+    out.ok = false;
     out.error = method.id + ": unknown exception";
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -53,6 +60,7 @@ void add_method_rows(std::vector<ResultRow>& rows, const Sample& meta, const Met
     row.ok = outcome.ok;
     row.load_failed = load_failed;
     row.error = outcome.error;
+    row.failure = outcome.failure;
     row.seconds = outcome.seconds;
     row.group = meta.group;
     row.species = meta.species;
@@ -121,7 +129,7 @@ MethodUnitOutput run_method_unit(const MethodUnit& unit, const MethodRunContext&
 }
 
 MethodUnitOutput failed_method_unit(const MethodUnit& unit, const MethodRunContext& context,
-                                    const std::string& message) {
+                                    const std::string& message, Failure failure) {
   const Method& method = context.method(unit.method);
   Sample meta;
   meta.id = unit.sample_id;
@@ -129,6 +137,7 @@ MethodUnitOutput failed_method_unit(const MethodUnit& unit, const MethodRunConte
     meta = context.dataset->samples[unit.sample].meta;
   MethodOutcome outcome;
   outcome.error = with_owner(method.id, message);
+  outcome.failure = failure;
   MethodUnitOutput out;
   add_method_rows(out.rows, meta, method, outcome);
   return out;

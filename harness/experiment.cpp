@@ -38,6 +38,8 @@ Options options_for(const ExperimentSpec& e, const ExperimentContext& ctx) {
   Options o;
   o.seed = e.seed;
   o.jobs = ctx.jobs;
+  o.execution = ctx.execution;
+  o.progress = ctx.progress;
   return o;
 }
 
@@ -45,6 +47,7 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
                          const std::string& title) {
   so.out = dir / "data";
   so.jobs = ctx.jobs;
+  so.progress = ctx.progress;
   (void)synthesize(so);
   const Dataset ds = read_dataset(so.out);
   Configured c;

@@ -82,6 +82,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/executor.hpp"
+#include "harness/progress.hpp"
 #include "synthetic/presets.hpp"
 
 namespace tb {
@@ -156,6 +158,8 @@ struct ExperimentContext {
   std::filesystem::path paper_tables;  // for `published`
   std::string command_line;
   int jobs = 0;
+  ExecutionPolicy execution;     // every run's units (harness/executor.hpp)
+  Progress* progress = nullptr;  // the progress line of synth and each run
 };
 
 // Runs everything and writes DIR as described above; returns the report text.

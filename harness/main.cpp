@@ -2,7 +2,8 @@
 //   traitbench list methods|traits|metrics|presets|stages|pipelines
 //   traitbench measure --method ID [--set key=value ...] [--unit m|cm|mm] [--label N] FILE
 //   traitbench run [--dataset DIR] [--methods GLOB[,GLOB...]] [--out OUT] [--jobs N] [--seed S]
-//                  [--set [ID:]key=value ...] [--shard i/N]
+//                  [--set [ID:]key=value ...] [--shard i/N] [--timeout S] [--memory-limit 8G]
+//                  [--resume] [--force] [--partial] [--in-process] [--quiet|--progress]
 //   traitbench run --pipeline NAME --dataset DIR [--out OUT] [--jobs N] [--seed S] [--set [ID:]key=value ...]
 //   traitbench merge --out OUT [--dataset DIR] SHARD_OUT...
 //   traitbench synth --preset NAME [--count N] [--seed S] --out DIR [--sensor kinect_v2|sr4000|mvs|ideal]
@@ -27,6 +28,20 @@
 using namespace tb;
 
 namespace {
+
+// --timeout, --memory-limit, --in-process, --quiet, --progress (all but the
+// last two only where units run: `processes`).
+void add_execution_options(CLI::App* cmd, ExecutionArgs& e, bool processes) {
+  if (processes) {
+    cmd->add_option("--timeout", e.timeout, "seconds per work unit; past it the unit's worker is killed (status timeout)")
+        ->check(CLI::Range(0.001, 1e7));
+    cmd->add_option("--memory-limit", e.memory_limit,
+                    "address space per worker process, e.g. 8G (allocations past it: status memory)");
+    cmd->add_flag("--in-process", e.in_process, "run units on threads of this process (no isolation; for debuggers)");
+  }
+  cmd->add_flag("--quiet", e.quiet, "no progress line, even on a terminal");
+  cmd->add_flag("--progress", e.progress, "a progress line on stderr even when it is not a terminal");
+}
 
 std::string join_args(int argc, char** argv) {
   std::string s;
@@ -72,6 +87,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--bootstrap", ra.bootstrap, "bootstrap resamples for the intervals")
       ->default_val(2000)
       ->check(CLI::Range(0, 1000000));
+  add_execution_options(run_cmd, ra.execution, true);
+  run_cmd->add_flag("--resume", ra.resume, "go on with the interrupted run in --out (its journal.jsonl)");
+  run_cmd->add_flag("--force", ra.force, "--out holds another run: remove traitbench's files there and run");
+  run_cmd->add_flag("--partial", ra.partial, "when interrupted, still write summaries and report of what finished");
 
   auto* merge_cmd = app.add_subcommand("merge", "join the outputs of sharded runs and summarise them as one run");
   MergeArgs mga;
@@ -104,6 +123,7 @@ int main(int argc, char** argv) {
       ->default_val(1.0)->check(CLI::Range(1e-3, 1e3));
   synth_cmd->add_option("--keep", so.keep_fraction, "random fraction of the points kept")
       ->default_val(1.0)->check(CLI::Range(1e-6, 1.0));
+  add_execution_options(synth_cmd, sa.execution, false);
 
   auto* render_cmd = app.add_subcommand("render", "picture of a preset's sample: true model beside its simulated scan");
   RenderArgs rna;
@@ -128,6 +148,7 @@ int main(int argc, char** argv) {
   experiment_cmd->add_option("file", ea.file, "experiment YAML (results/experiments/*.yaml)")->required();
   experiment_cmd->add_option("--out", ea.out, "output folder")->required();
   experiment_cmd->add_option("--jobs", ea.jobs, "parallel samples (0: all cores)")->default_val(0)->check(CLI::Range(0, 1024));
+  add_execution_options(experiment_cmd, ea.execution, true);
 
   auto* compare_cmd = app.add_subcommand(
       "compare", "judge a run against a baseline run per sample: exit 1 when a method got worse beyond noise");

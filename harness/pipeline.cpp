@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "harness/unit_json.hpp"
 
 namespace tb {
 namespace {
@@ -66,12 +67,14 @@ PlantUnitOutput stopped_plant(const Sample& meta) {
 
 // The rows of the pipeline's own-level methods on a plant that stopped
 // (out.plant.error says where).
-void add_stopped_rows(PlantUnitOutput& out, const Sample& meta, const PipelineRunContext& context) {
+void add_stopped_rows(PlantUnitOutput& out, const Sample& meta, const PipelineRunContext& context,
+                      Failure failure = Failure::Error) {
   const Pipeline& p = *context.pipeline;
   for (const Method* m : context.methods) {
     if (m->level != p.level) continue;
     MethodOutcome outcome;
     outcome.error = fmt::format("{}: pipeline {} stopped: {}", m->id, p.name, out.plant.error);
+    outcome.failure = failure;
     add_method_rows(out.rows, meta, *m, outcome);
   }
 }
@@ -380,14 +383,14 @@ std::vector<PlantUnit> plan_plant_units(const PipelineRunContext& context, const
 }
 
 PlantUnitOutput failed_plant_unit(const PlantUnit& unit, const PipelineRunContext& context,
-                                  const std::string& message) {
+                                  const std::string& message, Failure failure) {
   Sample meta;
   meta.id = unit.plant_id;
   if (unit.plant < context.plants.size() && context.plants[unit.plant].source.meta.id == unit.plant_id)
     meta = context.plants[unit.plant].source.meta;
   PlantUnitOutput out = stopped_plant(meta);
   out.plant.error = message;
-  add_stopped_rows(out, meta, context);
+  add_stopped_rows(out, meta, context, failure);
   return out;
 }
 
@@ -397,9 +400,33 @@ PipelineResult run_pipeline(const Pipeline& p, const Dataset& dataset, const Pip
   const auto units = plan_plant_units(context, o);
   // Plants are loaded once each: a worker needs no memory between them.
   struct NoMemory {};
-  auto outputs = execute_units<NoMemory>(
-      units, o.jobs, [&](const PlantUnit& unit, NoMemory&) { return run_plant_unit(unit, context); },
-      [&](const PlantUnit& unit, const std::string& message) { return failed_plant_unit(unit, context, message); });
+  std::size_t result_missing = 0;
+  UnitHooks<PlantUnitOutput> hooks;
+  if (o.journal)
+    for (std::size_t k = 0; k < units.size(); ++k)
+      if (const auto* done = o.journal->find(nlohmann::json(units[k]))) hooks.done[k] = done->get<PlantUnitOutput>();
+  if (o.progress) o.progress->start(units.size(), hooks.done.size());
+  hooks.finished = [&](std::size_t k, const PlantUnitOutput& out) {
+    if (o.journal) o.journal->append(nlohmann::json(units[k]), nlohmann::json(out));
+    if (o.progress) {
+      double seconds = 0.0;
+      for (const auto& s : out.stages) seconds += s.seconds;
+      for (const auto& r : out.rows) seconds += r.seconds;
+      o.progress->unit_done(!out.plant.ok, units[k].plant_id, seconds);
+    }
+  };
+  auto ex = execute_units<NoMemory>(
+      units, o.jobs, o.execution, [&](const PlantUnit& unit, NoMemory&) { return run_plant_unit(unit, context); },
+      [&](const PlantUnit& unit, const std::string& message, Failure failure) {
+        return failed_plant_unit(unit, context, message, failure);
+      },
+      std::move(hooks));
+  if (o.progress) o.progress->finish();
+  std::vector<PlantUnitOutput> outputs;
+  for (std::size_t k = 0; k < units.size(); ++k) {
+    if (ex.ended[k]) outputs.push_back(std::move(ex.outputs[k]));
+    else ++result_missing;
+  }
 
   PipelineResult result;
   result.pipeline = p.name;
@@ -414,6 +441,7 @@ PipelineResult run_pipeline(const Pipeline& p, const Dataset& dataset, const Pip
     for (auto& s : out.stages) result.stages.push_back(std::move(s));
     for (auto& r : out.rows) result.run.rows.push_back(std::move(r));
   }
+  result.run.units_missing = result_missing;
   result.run.wall_seconds = seconds_since(t0);
   return result;
 }

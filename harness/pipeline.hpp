@@ -45,6 +45,8 @@
 
 #include "datasets/manifest.hpp"
 #include "harness/executor.hpp"
+#include "harness/journal.hpp"
+#include "harness/progress.hpp"
 #include "harness/organ_match.hpp"
 #include "harness/result_rows.hpp"
 #include "methods/method.hpp"
@@ -92,6 +94,9 @@ struct PipelineOptions {
   // Overrides "ID:key=value" for a stage or a method of the pipeline, by id.
   std::map<std::string, Settings> settings;
   Shard shard;  // of the plants
+  ExecutionPolicy execution;      // worker processes, --timeout, --memory-limit
+  Journal* journal = nullptr;     // records finished plants; a resumed one's are not run again
+  Progress* progress = nullptr;   // the progress line
 };
 
 // One stage applied to one plant.
@@ -172,10 +177,11 @@ struct PlantUnitOutput {
 // The shard's plants in order.
 [[nodiscard]] std::vector<PlantUnit> plan_plant_units(const PipelineRunContext& context, const PipelineOptions& options);
 [[nodiscard]] PlantUnitOutput run_plant_unit(const PlantUnit& unit, const PipelineRunContext& context);
-// The output of a unit whose run threw: the plant failed with `message`,
-// its methods' rows failed as after a failed stage.
+// The output of a unit whose run threw, crashed or timed out: the plant
+// failed with `message`, its methods' rows failed (with `failure`) as after
+// a failed stage.
 [[nodiscard]] PlantUnitOutput failed_plant_unit(const PlantUnit& unit, const PipelineRunContext& context,
-                                                const std::string& message);
+                                                const std::string& message, Failure failure = Failure::Error);
 
 [[nodiscard]] PipelineResult run_pipeline(const Pipeline& pipeline, const Dataset& dataset,
                                           const PipelineOptions& options);

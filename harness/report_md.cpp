@@ -89,6 +89,10 @@ std::string report_md(const RunResult& run, const std::vector<SummaryRow>& summa
                     ctx.bootstrap.resamples);
   md += fmt::format("- wall time: {} s\n", format_fixed(run.wall_seconds, 2));
   if (!ctx.command_line.empty()) md += fmt::format("- command: `{}`\n", ctx.command_line);
+  if (run.units_missing > 0)
+    md += fmt::format("- **partial**: the run was interrupted; {} work units did not finish and have no rows "
+                      "(`--resume` completes it)\n",
+                      run.units_missing);
   md += "\nMetrics: `bias` = mean(estimate − truth); `mape` = mean |e|/truth (%); `r2` = squared Pearson r "
         "of estimate and truth (what the papers print as R²); `r2_identity` = 1 − SS_res/SS_tot about the "
         "line estimate = truth (it drops below r2 when a method is biased); `ccc` = Lin's concordance; "
@@ -161,6 +165,7 @@ std::string report_md(const RunResult& run, const std::vector<SummaryRow>& summa
       std::string e = failed[i]->error;
       std::replace(e.begin(), e.end(), '|', '/');
       std::replace(e.begin(), e.end(), '\n', ' ');
+      if (failed[i]->failure != Failure::Error) e = fmt::format("**{}** {}", failure_name(failed[i]->failure), e);
       md += fmt::format("| {} | `{}` | {} | {} |\n", failed[i]->sample_id, failed[i]->method,
                         trait_id(failed[i]->trait), e);
     }

@@ -7,6 +7,24 @@
 
 namespace tb {
 
+const char* failure_name(Failure failure) {
+  switch (failure) {
+    case Failure::Error: return "error";
+    case Failure::Crashed: return "crashed";
+    case Failure::Timeout: return "timeout";
+    case Failure::Memory: return "memory";
+  }
+  return "error";
+}
+
+std::optional<Failure> find_failure(std::string_view name) {
+  for (Failure f : {Failure::Error, Failure::Crashed, Failure::Timeout, Failure::Memory})
+    if (name == failure_name(f)) return f;
+  return std::nullopt;
+}
+
+const char* row_status(const ResultRow& row) { return row.ok ? "ok" : failure_name(row.failure); }
+
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   int i = -1, n = -1;

@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/traits.hpp"
@@ -27,6 +28,17 @@ struct Shard {
 // Parses "i/N" (0 <= i < N); throws tb::Error (Usage).
 [[nodiscard]] Shard parse_shard(const std::string& text);
 
+// Why a row failed, as results.csv's `status` column names it (besides
+// "ok"): the method declined or threw (error); its worker process died
+// (crashed: a signal, the kernel's OOM killer); it ran past --timeout
+// (timeout); it ran out of memory under --memory-limit, or any allocation
+// failed (memory). harness/executor.hpp says who sets which.
+enum class Failure { Error, Crashed, Timeout, Memory };
+// "error", "crashed", "timeout", "memory".
+[[nodiscard]] const char* failure_name(Failure failure);
+// The inverse of failure_name; nullopt for another text.
+[[nodiscard]] std::optional<Failure> find_failure(std::string_view name);
+
 struct ResultRow {
   std::string sample_id;
   std::string method;
@@ -36,11 +48,15 @@ struct ResultRow {
   bool ok = false;
   bool load_failed = false;         // !ok because the sample could not be read (no method ran)
   std::string error;                // the message when !ok
+  Failure failure = Failure::Error; // why, when !ok
   double seconds = 0.0;             // wall time of the method call (not the load)
   std::string group, species;       // copied from the sample for breakdowns
   std::string notes;                // the method's notes for this sample ("key points: ..."), "; "-joined
   std::map<std::string, double> details;  // the method's typed diagnostics (Measurement::details), SI
 };
+
+// results.csv's status of a row: "ok" or failure_name(row.failure).
+[[nodiscard]] const char* row_status(const ResultRow& row);
 
 struct RunResult {
   std::string dataset;
@@ -50,6 +66,9 @@ struct RunResult {
   Shard shard;
   double wall_seconds = 0.0;
   std::vector<ResultRow> rows;       // sample order, then method order, then trait order
+  // Units that did not finish (the run was interrupted: Ctrl-C, SIGTERM);
+  // their rows are absent, so the rows are not the whole run's.
+  std::size_t units_missing = 0;
 };
 
 }  // namespace tb

@@ -45,7 +45,7 @@ std::string results_csv(const RunResult& run) {
   std::string out = "sample_id,method,trait,truth,estimate,status,error,seconds,details\n";
   for (const auto& r : run.rows)
     out += fmt::format("{},{},{},{},{},{},{},{},{}\n", csv_field(r.sample_id), csv_field(r.method), trait_id(r.trait),
-                       number_text(r.truth), number_text(r.estimate), r.ok ? "ok" : "error", csv_field(r.error),
+                       number_text(r.truth), number_text(r.estimate), row_status(r), csv_field(r.error),
                        format_shortest(r.seconds), csv_field(details_text(r.details)));
   return out;
 }
@@ -72,9 +72,12 @@ std::vector<ResultRow> results_of(const CsvTable& t, const std::filesystem::path
     row.truth = parse_cell(path, line, "truth", get("truth"));
     row.estimate = parse_cell(path, line, "estimate", get("estimate"));
     const auto status = get("status");
-    if (status != "ok" && status != "error")
-      fail_input(fmt::format("merge: {}: line {}: status '{}' is neither ok nor error", path.string(), line, status));
+    const auto failure = find_failure(status);
+    if (status != "ok" && !failure)
+      fail_input(fmt::format("merge: {}: line {}: status '{}' is not one of ok, error, crashed, timeout, memory",
+                             path.string(), line, status));
     row.ok = status == "ok";
+    if (failure) row.failure = *failure;
     if (row.ok && !row.estimate)
       fail_input(fmt::format("merge: {}: line {}: status ok without an estimate", path.string(), line));
     row.error = get("error");

@@ -6,7 +6,8 @@
 // when unknown. `details` is the method's typed diagnostics
 // (Measurement::details) as one compact JSON object with its keys sorted,
 // e.g. {"facets":3,"triangles":1234}, empty when there are none; values as
-// harness/json_numbers.hpp writes them.
+// harness/json_numbers.hpp writes them. `status` is ok, error, crashed,
+// timeout or memory (harness/result_rows.hpp, Failure).
 #pragma once
 
 #include <filesystem>

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "harness/unit_json.hpp"
 
 namespace tb {
 
@@ -48,12 +49,35 @@ RunResult run_methods(const Dataset& dataset, const std::vector<const Method*>& 
 
   for (std::size_t i = 0; i < dataset.samples.size(); ++i) result.samples += options.shard.takes(i);
   const MethodRunContext context{&dataset, methods};
-  auto outputs = execute_units<SampleCache>(
-      plan_method_units(dataset, methods, options), options.jobs,
+  const auto units = plan_method_units(dataset, methods, options);
+  UnitHooks<MethodUnitOutput> hooks;
+  if (options.journal)
+    for (std::size_t k = 0; k < units.size(); ++k)
+      if (const auto* done = options.journal->find(nlohmann::json(units[k])))
+        hooks.done[k] = done->get<MethodUnitOutput>();
+  if (options.progress) options.progress->start(units.size(), hooks.done.size());
+  hooks.finished = [&](std::size_t k, const MethodUnitOutput& out) {
+    if (options.journal) options.journal->append(nlohmann::json(units[k]), nlohmann::json(out));
+    if (options.progress) {
+      const bool failed = std::any_of(out.rows.begin(), out.rows.end(), [](const ResultRow& r) { return !r.ok; });
+      options.progress->unit_done(failed, units[k].method, out.rows.empty() ? 0.0 : out.rows.front().seconds);
+    }
+  };
+  auto ex = execute_units<SampleCache>(
+      units, options.jobs, options.execution,
       [&](const MethodUnit& unit, SampleCache& cache) { return run_method_unit(unit, context, cache); },
-      [&](const MethodUnit& unit, const std::string& message) { return failed_method_unit(unit, context, message); });
-  for (auto& out : outputs)
-    for (auto& r : out.rows) result.rows.push_back(std::move(r));
+      [&](const MethodUnit& unit, const std::string& message, Failure failure) {
+        return failed_method_unit(unit, context, message, failure);
+      },
+      std::move(hooks));
+  if (options.progress) options.progress->finish();
+  for (std::size_t k = 0; k < units.size(); ++k) {
+    if (!ex.ended[k]) {
+      ++result.units_missing;
+      continue;
+    }
+    for (auto& r : ex.outputs[k].rows) result.rows.push_back(std::move(r));
+  }
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

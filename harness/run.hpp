@@ -15,6 +15,8 @@
 
 #include "datasets/manifest.hpp"
 #include "harness/executor.hpp"
+#include "harness/journal.hpp"
+#include "harness/progress.hpp"
 #include "harness/result_rows.hpp"
 #include "methods/method.hpp"
 
@@ -25,6 +27,9 @@ struct RunOptions {
   int jobs = 0;                                // 0: all cores (clamp_jobs)
   std::map<std::string, Settings> settings;    // per method id
   Shard shard;
+  ExecutionPolicy execution;                   // worker processes, --timeout, --memory-limit
+  Journal* journal = nullptr;                  // records finished units; a resumed one's are not run again
+  Progress* progress = nullptr;                // the progress line
 };
 
 // The units of a run: the shard's samples in manifest order, each with the
@@ -33,7 +38,9 @@ struct RunOptions {
                                                         const std::vector<const Method*>& methods,
                                                         const RunOptions& options);
 
-// Methods run on samples of their own level only.
+// Methods run on samples of their own level only. When interrupted
+// (SIGINT/SIGTERM), the rows of the units that finished, units_missing
+// saying how many did not.
 [[nodiscard]] RunResult run_methods(const Dataset& dataset, const std::vector<const Method*>& methods,
                                     const RunOptions& options);
 

@@ -134,6 +134,42 @@ std::string dataset_hash(const fs::path& root) {
   return f.hex();
 }
 
+namespace {
+
+nlohmann::json methods_json(const RunResult& run, const RunProvenance& p) {
+  nlohmann::json methods = nlohmann::json::array();
+  for (const auto& id : run.methods) {
+    const Settings none;
+    const auto it = p.settings.find(id);
+    const Settings& over = it == p.settings.end() ? none : it->second;
+    const Method* m = builtin_methods().find(id);
+    methods.push_back({{"id", id}, {"options", m ? effective_options(m->options, over) : nlohmann::json(over)}});
+  }
+  return methods;
+}
+
+nlohmann::json stage_settings_json(const RunProvenance& p) {
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& [id, over] : p.settings)
+    if (const Stage* s = builtin_stages().find(id)) stages[id] = effective_options(s->options, over);
+  return stages;
+}
+
+}  // namespace
+
+nlohmann::json run_fingerprint(const RunResult& run, const RunProvenance& p) {
+  nlohmann::json j;
+  j["commit"] = commit_of(build_source_dir()).commit;
+  j["dataset"] = run.dataset;
+  j["dataset_hash"] = dataset_hash(p.dataset_root);
+  j["pipeline"] = p.pipeline;
+  j["methods"] = methods_json(run, p);
+  j["stage_settings"] = stage_settings_json(p);
+  j["seed"] = run.seed;
+  j["shard"] = fmt::format("{}/{}", run.shard.index, run.shard.count);
+  return j;
+}
+
 std::string run_json(const RunResult& run, const RunProvenance& p, const std::string& command, int bootstrap_resamples) {
   nlohmann::json j;
   const SourceCommit src = commit_of(build_source_dir());
@@ -143,19 +179,8 @@ std::string run_json(const RunResult& run, const RunProvenance& p, const std::st
                   {"folder", p.dataset_root.empty() ? "" : fs::absolute(p.dataset_root).lexically_normal().string()}};
   j["dataset_hash"] = dataset_hash(p.dataset_root);
   j["pipeline"] = p.pipeline;
-  nlohmann::json methods = nlohmann::json::array();
-  for (const auto& id : run.methods) {
-    const Settings none;
-    const auto it = p.settings.find(id);
-    const Settings& over = it == p.settings.end() ? none : it->second;
-    const Method* m = builtin_methods().find(id);
-    methods.push_back({{"id", id}, {"options", m ? effective_options(m->options, over) : nlohmann::json(over)}});
-  }
-  j["methods"] = methods;
-  nlohmann::json stages = nlohmann::json::object();
-  for (const auto& [id, over] : p.settings)
-    if (const Stage* s = builtin_stages().find(id)) stages[id] = effective_options(s->options, over);
-  if (!stages.empty()) j["stage_settings"] = stages;
+  j["methods"] = methods_json(run, p);
+  if (const auto stages = stage_settings_json(p); !stages.empty()) j["stage_settings"] = stages;
   j["seed"] = run.seed;
   j["bootstrap_resamples"] = bootstrap_resamples;
   j["shard"] = fmt::format("{}/{}", run.shard.index, run.shard.count);

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "harness/result_rows.hpp"
@@ -40,6 +41,13 @@ struct RunProvenance {
 [[nodiscard]] std::string run_truth_hash(const RunResult& run);
 // See above; "" for an empty path.
 [[nodiscard]] std::string dataset_hash(const std::filesystem::path& root);
+
+// What makes a run this run, for its journal (harness/journal.hpp): the
+// commit, dataset name and hash, pipeline, methods with every option's
+// effective value, stage settings, seed and shard (not jobs, bootstrap or
+// the machine, which do not change a unit's rows). `run` needs only its
+// dataset, methods, seed and shard.
+[[nodiscard]] nlohmann::json run_fingerprint(const RunResult& run, const RunProvenance& provenance);
 
 // The text of run.json.
 [[nodiscard]] std::string run_json(const RunResult& run, const RunProvenance& provenance, const std::string& command,

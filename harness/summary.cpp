@@ -40,7 +40,10 @@ std::vector<SummaryRow> summarize(const RunResult& run, const BootstrapOptions& 
     for (const auto* r : groups[k]) {
       if (!r->ok) {
         ++s.n_failed;
-        if (!r->load_failed) seconds.push_back(r->seconds);
+        if (r->failure != Failure::Error) ++s.failed_by_status[failure_name(r->failure)];
+        // A killed unit's seconds are the limit or the moment it died, not a
+        // method's running time.
+        if (!r->load_failed && r->failure == Failure::Error) seconds.push_back(r->seconds);
         continue;
       }
       seconds.push_back(r->seconds);

@@ -4,6 +4,7 @@
 // without truth, and the method's time per sample.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct SummaryRow {
   Trait trait = Trait::LeafLength;
   std::string group;             // empty: all samples
   std::size_t n_failed = 0;      // rows whose method call (or load) failed
+  // Of those, the ones whose unit's process died, timed out or ran out of
+  // memory, by status (results.csv's crashed, timeout, memory); empty when
+  // every failure is an error.
+  std::map<std::string, std::size_t> failed_by_status;
   std::size_t n_no_truth = 0;    // succeeded, but no truth to score against
   double median_seconds = 0.0;   // per sample, over all rows that ran
   Agreement agreement;           // over succeeded rows with truth; agreement.n is n

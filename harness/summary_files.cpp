@@ -50,6 +50,7 @@ std::string summary_json(const RunResult& run, const std::vector<SummaryRow>& su
       o["unit"] = si_unit(trait_info(s.trait).quantity);
       o["n"] = s.agreement.n;
       o["n_failed"] = s.n_failed;
+      if (!s.failed_by_status.empty()) o["failed_by_status"] = s.failed_by_status;
       o["n_no_truth"] = s.n_no_truth;
       o["median_seconds"] = json_num(s.median_seconds);
       nlohmann::json metrics = nlohmann::json::object();

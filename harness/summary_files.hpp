@@ -5,7 +5,9 @@
 //   summary.json  {"run": {...}, "summary": [{method, trait, unit, n,
 //                 n_failed, n_no_truth, median_seconds, metrics: {name:
 //                 {value, low, high}}}], "by_group": [...], "calibration":
-//                 [...]}; undefined values are null
+//                 [...]}; undefined values are null; a row with crashed,
+//                 timeout or memory failures adds failed_by_status
+//                 {status: count}
 #pragma once
 
 #include <string>

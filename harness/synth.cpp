@@ -173,8 +173,15 @@ SynthSummary synthesize(const SynthOptions& o) {
   if (o.write_meshes) make_dirs(o.out / "meshes");
 
   std::vector<Written> written(static_cast<std::size_t>(count));
-  run_batches(written.size(), o.jobs,
-              [&](std::size_t i) { written[i] = write_sample(preset, static_cast<int>(i), o); });
+  if (o.progress) o.progress->start(written.size(), 0, "synth " + o.preset);
+  run_batches(written.size(), o.jobs, [&](std::size_t i) {
+    const auto s0 = std::chrono::steady_clock::now();
+    written[i] = write_sample(preset, static_cast<int>(i), o);
+    if (o.progress)
+      o.progress->unit_done(false, fmt::format("sample {}", i + 1),
+                            std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count());
+  });
+  if (o.progress) o.progress->finish();
 
   SynthSummary summary;
   summary.samples = count;

@@ -27,6 +27,7 @@
 #include <optional>
 #include <string>
 
+#include "harness/progress.hpp"
 #include "synthetic/presets.hpp"
 
 namespace tb {
@@ -40,6 +41,7 @@ struct SynthOptions {
   bool write_meshes = false;
   bool write_views = false;
   int jobs = 0;                      // 0: all cores
+  Progress* progress = nullptr;      // a progress line, one unit per sample
   int min_leaf_points = 50;          // fewer points: the leaf was not seen (occluded); no leaf row (ours)
   double pose_rotation_error_deg = 0.0;  // of the reported view poses, for registration tests
   double pose_translation_error = 0.0;   // m

@@ -29,6 +29,7 @@ void to_json(json& j, const ResultRow& r) {
        {"notes", r.notes},         {"details", json_numbers(r.details)}};
   put_optional(j, "truth", r.truth);
   put_optional(j, "estimate", r.estimate);
+  if (!r.ok) j["failure"] = failure_name(r.failure);
 }
 
 void from_json(const json& j, ResultRow& r) {
@@ -42,6 +43,12 @@ void from_json(const json& j, ResultRow& r) {
   r.estimate = optional_from(j, "estimate");
   r.ok = j.at("ok").get<bool>();
   r.load_failed = j.at("load_failed").get<bool>();
+  if (j.contains("failure")) {
+    const auto name = j.at("failure").get<std::string>();
+    const auto failure = find_failure(name);
+    if (!failure) fail_input(fmt::format("unit json: unknown failure '{}'", name));
+    r.failure = *failure;
+  }
   r.error = j.at("error").get<std::string>();
   r.seconds = number_from_json(j.at("seconds"));
   r.group = j.at("group").get<std::string>();

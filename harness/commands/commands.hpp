@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/executor.hpp"
+#include "harness/progress.hpp"
 #include "harness/run_comparison.hpp"
 #include "harness/register_cli.hpp"
 #include "harness/synth.hpp"
@@ -34,6 +36,18 @@ struct MeasureArgs {
 };
 int measure_command(const MeasureArgs& args);
 
+// How a long command runs its units and shows itself: worker processes
+// (harness/executor.hpp) with --timeout and --memory-limit, or --in-process;
+// the progress line (harness/progress.hpp).
+struct ExecutionArgs {
+  double timeout = 0.0;      // seconds per unit; 0: none
+  std::string memory_limit;  // per worker, e.g. 8G; empty: none
+  bool in_process = false;
+  bool quiet = false, progress = false;
+};
+[[nodiscard]] ExecutionPolicy execution_policy(const ExecutionArgs& args);
+[[nodiscard]] ProgressMode progress_mode(const ExecutionArgs& args);
+
 // `run` (methods over a dataset) and `run --pipeline NAME`.
 struct RunArgs {
   std::string dataset;  // empty: the built-in analytic leaves (not for pipelines)
@@ -44,6 +58,10 @@ struct RunArgs {
   std::string shard = "0/1";
   int bootstrap = 2000;
   std::string command_line;  // as typed, for the report
+  ExecutionArgs execution;
+  bool resume = false;   // go on from OUT/journal.jsonl (harness/journal.hpp)
+  bool force = false;    // replace another run's outputs in OUT
+  bool partial = false;  // interrupted: still write the outputs of the units that finished
 };
 int run_command(const RunArgs& args);
 
@@ -59,6 +77,7 @@ int merge_command(const MergeArgs& args);
 // `synth --preset NAME ... --out DIR`: the options as typed, turned into
 // SynthOptions by the command.
 struct SynthArgs {
+  ExecutionArgs execution;  // only quiet and progress apply
   SynthOptions options;  // all but seed, out, sensor, plant_cloud, noise and density
   std::string seed = "1", sensor, out, plant_cloud = "scene";
   double noise_mm = 0.0, density_per_mm2 = 1.0;
@@ -83,6 +102,7 @@ int register_command(const RegisterArgs& args);
 struct ExperimentArgs {
   std::string file, out;
   int jobs = 0;
+  ExecutionArgs execution;
   std::string command_line;
 };
 int experiment_command(const ExperimentArgs& args);

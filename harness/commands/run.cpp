@@ -2,12 +2,14 @@
 // --pipeline NAME a paper's stages and methods on raw scans
 // (harness/pipeline.hpp); writes the run folder (harness/outputs.hpp) and
 // prints the summary table.
+#include <filesystem>
 #include <fmt/format.h>
 #include <functional>
 
 #include "core/error.hpp"
 #include "datasets/manifest.hpp"
 #include "harness/commands/commands.hpp"
+#include "harness/journal.hpp"
 #include "harness/outputs.hpp"
 #include "harness/pipeline.hpp"
 #include "harness/run.hpp"
@@ -69,6 +71,35 @@ ReportContext report_context(std::string title, const RunArgs& a, std::uint64_t 
   return ctx;
 }
 
+// The run's journal, after the output folder rule (harness/journal.hpp):
+// fresh, or with --resume the interrupted run's.
+// --resume where there is no journal starts the run (a requeued job's first
+// try), under the folder rule of a run without --resume.
+Journal open_journal(const RunArgs& a, const nlohmann::json& fingerprint) {
+  const auto file = std::filesystem::path(a.out) / "journal.jsonl";
+  std::error_code exists_ec;
+  const bool resume = a.resume && std::filesystem::exists(file, exists_ec);
+  if (a.resume && !resume) fmt::print(stderr, "note: --resume: no {}: starting the run\n", file.string());
+  prepare_out_folder(a.out, fingerprint, resume, a.force);
+  std::error_code ec;
+  std::filesystem::create_directories(a.out, ec);
+  if (ec) fail_input(fmt::format("cannot create output folder {}: {}", a.out, ec.message()));
+  return resume ? Journal::resume(file, fingerprint) : Journal::start(file, fingerprint);
+}
+
+// Exit status of an interrupted run (128 + SIGINT, as a shell reports it).
+constexpr int kInterrupted = 130;
+
+// An interrupted run says so; false: write no outputs (without --partial).
+bool write_after_interrupt(const RunArgs& a, const RunResult& run, const Journal& journal) {
+  fmt::print(stderr,
+             "traitbench: interrupted: {} work units did not finish; {} holds the ones that did "
+             "(run again with --resume to go on){}\n",
+             run.units_missing, journal.file().string(),
+             a.partial ? "; --partial: writing the outputs of what finished" : "; no summary written (--partial writes one)");
+  return a.partial;
+}
+
 std::size_t failed_rows(const RunResult& run) {
   std::size_t failed = 0;
   for (const auto& r : run.rows) failed += !r.ok;
@@ -94,9 +125,22 @@ int run_pipeline_command(const RunArgs& a) {
   opts.settings = parse_sets(a.sets, targets, [](const std::string&) {},
                              fmt::format("no stage or method of pipeline {}", p.name));
   const Dataset ds = read_announced(a.dataset);
+  const RunProvenance provenance{.dataset_root = a.dataset, .pipeline = p.name, .settings = opts.settings, .jobs = a.jobs};
+  RunResult planned;
+  planned.dataset = ds.name;
+  planned.seed = opts.seed;
+  planned.shard = opts.shard;
+  for (const auto& m : p.measures) planned.methods.push_back(m.method);
+  opts.execution = execution_policy(a.execution);
+  Progress progress("pipeline " + p.name, progress_mode(a.execution));
+  (void)pipeline_context(p, ds, opts);  // bad settings are refused before the folder is touched
+  Journal journal = open_journal(a, run_fingerprint(planned, provenance));
+  opts.journal = &journal;
+  opts.progress = &progress;
   const auto result = run_pipeline(p, ds, opts);
+  if (result.run.units_missing > 0 && !write_after_interrupt(a, result.run, journal)) return kInterrupted;
   ReportContext ctx = report_context(fmt::format("traitbench pipeline {}: {}", p.name, ds.name), a, opts.seed);
-  ctx.provenance = {.dataset_root = a.dataset, .pipeline = p.name, .settings = opts.settings, .jobs = a.jobs};
+  ctx.provenance = provenance;
   ctx.extra_report = pipeline_report_md(p, result);
   ctx.extra_files = {{"segmentation.csv", segmentation_csv(result)},
                      {"matches.csv", matches_csv(result)},
@@ -111,7 +155,7 @@ int run_pipeline_command(const RunArgs& a) {
   fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md, {0}/run.json, "
              "{0}/segmentation.csv, {0}/matches.csv, {0}/stages.csv\n",
              a.out);
-  return 0;
+  return result.run.units_missing > 0 ? kInterrupted : 0;
 }
 
 }  // namespace
@@ -132,15 +176,31 @@ int run_command(const RunArgs& a) {
   const Dataset ds = a.dataset.empty()
                          ? dataset_from_samples("builtin-analytic-leaves", builtin_leaf_set(opts.seed))
                          : read_announced(a.dataset);
+  const RunProvenance provenance{.dataset_root = a.dataset, .pipeline = "", .settings = opts.settings, .jobs = a.jobs};
+  RunResult planned;
+  planned.dataset = ds.name;
+  planned.seed = opts.seed;
+  planned.shard = opts.shard;
+  for (const auto* m : methods) planned.methods.push_back(m->id);
+  opts.execution = execution_policy(a.execution);
+  Progress progress("run", progress_mode(a.execution));
+  // Bad settings are refused before the folder is touched (run_methods
+  // checks them again for its other callers).
+  for (const auto* m : methods)
+    if (auto it = opts.settings.find(m->id); it != opts.settings.end()) validate_settings(m->id, m->options, it->second);
+  Journal journal = open_journal(a, run_fingerprint(planned, provenance));
+  opts.journal = &journal;
+  opts.progress = &progress;
   const auto result = run_methods(ds, methods, opts);
+  if (result.units_missing > 0 && !write_after_interrupt(a, result, journal)) return kInterrupted;
   ReportContext ctx = report_context(fmt::format("traitbench run: {}", ds.name), a, opts.seed);
-  ctx.provenance = {.dataset_root = a.dataset, .pipeline = "", .settings = opts.settings, .jobs = a.jobs};
+  ctx.provenance = provenance;
   const auto summary = write_run_outputs(a.out, result, ctx);
   fmt::print("{}: {} samples x {} methods, {} result rows ({} failed), {:.2f} s\n\n", ds.name, result.samples,
              result.methods.size(), result.rows.size(), failed_rows(result), result.wall_seconds);
   fmt::print("{}", summary_table(summary));
   fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md, {0}/run.json\n", a.out);
-  return 0;
+  return result.units_missing > 0 ? kInterrupted : 0;
 }
 
 }  // namespace tb

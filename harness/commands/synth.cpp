@@ -14,6 +14,8 @@ int synth_command(const SynthArgs& a) {
   so.ideal_density = a.density_per_mm2 * 1e6;
   if (!a.sensor.empty()) so.sensor = parse_sensor(a.sensor);
   so.plant_cloud = parse_plant_cloud(a.plant_cloud);
+  Progress progress("synth", progress_mode(a.execution));
+  so.progress = &progress;
   const auto r = synthesize(so);
   fmt::print("{}: {} samples, {} plant rows, {} leaf rows ({} leaves seen by fewer than {} points left out), "
              "{} points, {:.1f} s\nwrote {}/manifest.csv\n",

@@ -20,5 +20,7 @@ jobs=()
 [ -z "$cpus" ] || jobs=(--jobs "$cpus")
 for a in "$@"; do case "$a" in --jobs|--jobs=*) jobs=() ;; esac; done
 echo "traitbench shard $SLURM_ARRAY_TASK_ID/$shards on $(hostname): $dataset, methods $methods"
-exec "$bin" run --dataset "$dataset" --methods "$methods" \
+# --resume: a task Slurm requeues (preempted, node failure) goes on from its
+# journal; the first try, with no journal yet, starts the shard.
+exec "$bin" run --resume --dataset "$dataset" --methods "$methods" \
   --shard "$SLURM_ARRAY_TASK_ID/$shards" --out "$out/shards/$SLURM_ARRAY_TASK_ID" "${jobs[@]}" "$@"

@@ -376,10 +376,14 @@ TEST(Cli, NamesThatAreNotUtf8StillGiveCompleteOutputs) {
 
 TEST(Cli, ARunReplacesTheOutputsOfAnEarlierOne) {
   // Plots of traits the new run has not are removed, not left beside it.
+  // Another run's folder is refused (tests/harness/isolation_test.cpp)
+  // unless --force, which replaces it.
   const auto out = scratch() / "rerun_out";
   ASSERT_EQ(run_cli("run --methods 'lw.*,angle.*' --bootstrap 10 --out " + out.string()).code, 0);
   EXPECT_TRUE(fs::exists(out / "plots" / "leaf_inclination.png"));
-  ASSERT_EQ(run_cli("run --methods 'lw.*' --bootstrap 10 --out " + out.string()).code, 0);
+  ASSERT_EQ(run_cli("run --methods 'lw.*' --bootstrap 10 --out " + out.string()).code, 2);
+  EXPECT_TRUE(fs::exists(out / "plots" / "leaf_inclination.png"));
+  ASSERT_EQ(run_cli("run --methods 'lw.*' --bootstrap 10 --force --out " + out.string()).code, 0);
   EXPECT_FALSE(fs::exists(out / "plots" / "leaf_inclination.png"));
   EXPECT_TRUE(fs::exists(out / "plots" / "leaf_length.png"));
 }

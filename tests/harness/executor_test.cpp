@@ -51,7 +51,7 @@ std::vector<TestOutput> run_test_units(const std::vector<TestUnit>& units, int j
         if (u.fails == 2) throw 7;
         return TestOutput{u.id, worker.units++, ""};
       },
-      [](const TestUnit& u, const std::string& message) { return TestOutput{u.id, -1, message}; });
+      [](const TestUnit& u, const std::string& message, Failure) { return TestOutput{u.id, -1, message}; });
 }
 
 std::vector<TestUnit> test_units() {
@@ -225,6 +225,7 @@ TEST(MethodUnits, ASampleIsLoadedOnceForAllItsMethods) {
   const auto* pca = &builtin_methods().get("lw.pca_box");
   RunOptions o;
   o.jobs = 2;
+  o.execution.isolate = false;  // the loads are counted in this process
   const auto res = run_methods(ds, {&a, &b, pca}, o);
   EXPECT_EQ(loads.load(), 3);
   // 3 samples x (2 + 1 + 2 traits), in sample order, then method order.
@@ -264,7 +265,7 @@ TEST(MethodUnits, AUnitThatCannotRunFailsAloneInsideTheExecutor) {
   const MethodRunContext context{&ds, {&a}};
   const auto out = execute_units<SampleCache>(
       units, 2, [&](const MethodUnit& u, SampleCache& c) { return run_method_unit(u, context, c); },
-      [&](const MethodUnit& u, const std::string& m) { return failed_method_unit(u, context, m); });
+      [&](const MethodUnit& u, const std::string& m, Failure f) { return failed_method_unit(u, context, m, f); });
   ASSERT_EQ(out.size(), 3u);
   EXPECT_TRUE(out[0].rows.at(0).ok);
   EXPECT_TRUE(out[2].rows.at(0).ok);
@@ -283,7 +284,9 @@ TEST(MethodUnits, ALoadFailureIsReadOnceAndFailsEveryMethodOfTheSample) {
     throw Error(Error::Kind::Input, "b.ply: truncated");
   };
   const Method a = details_method(), b = throwing_method();
-  const auto res = run_methods(ds, {&a, &b}, {});
+  RunOptions o;
+  o.execution.isolate = false;  // the loads are counted in this process
+  const auto res = run_methods(ds, {&a, &b}, o);
   EXPECT_EQ(loads.load(), 3);
   for (const auto& r : res.rows)
     if (r.sample_id == "b") {
@@ -517,7 +520,7 @@ TEST(PlantUnits, ARealPlantOutputRoundTripsAndAUnitThatThrowsFailsAlone) {
   struct NoMemory {};
   const auto out = execute_units<NoMemory>(
       units, 2, [&](const PlantUnit& u, NoMemory&) { return run_plant_unit(u, context); },
-      [&](const PlantUnit& u, const std::string& m) { return failed_plant_unit(u, context, m); });
+      [&](const PlantUnit& u, const std::string& m, Failure f) { return failed_plant_unit(u, context, m, f); });
   ASSERT_EQ(out.size(), 2u);
   EXPECT_TRUE(out[0].plant.ok);
   EXPECT_FALSE(out[1].plant.ok);
