@@ -11,8 +11,8 @@
 // its own output slot.
 //
 // Isolation (ExecutionPolicy, the default): units run in a pool of forked
-// worker processes (harness/worker_pool.hpp), --jobs of them, each with
-// cores / jobs TBB threads inside. A worker is a fork of this process, so it
+// worker processes (harness/worker_pool.hpp), --jobs of them (at most one
+// per batch), sharing --jobs TBB threads. A worker is a fork of this process, so it
 // holds the same plan: it is sent the positions of the units to run and
 // sends back each unit's output as JSON. A unit whose worker dies becomes
 // failed(unit, "killed by signal 11 (SIGSEGV)", Failure::Crashed); past
@@ -168,7 +168,10 @@ template <class Worker, class Unit, class Run, class Fail>
     WorkerPoolJob job;
     job.ranges = ranges;
     job.workers = clamp_jobs(jobs, ranges.size());
-    job.threads_per_worker = std::max(1, clamp_jobs(0, 1u << 20) / job.workers);
+    // --jobs threads in all, as on threads: N workers of one thread each, or
+    // fewer workers (fewer batches) sharing the threads, so a unit's inner
+    // parallelism, and any result that depends on it, is what it was.
+    job.threads_per_worker = std::max(1, clamp_jobs(jobs, std::size_t{1} << 20) / job.workers);
     job.timeout_seconds = policy.timeout_seconds;
     job.memory_limit_bytes = policy.memory_limit_bytes;
     job.child = [&](const UnitRange& r, const std::function<void(std::size_t, const std::string&)>& emit) {

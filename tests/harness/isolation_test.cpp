@@ -490,4 +490,11 @@ TEST(ResumeCli, ARunResumesFromItsJournalAndRefusesAnotherRunsFolder) {
   EXPECT_NE(r.err.find("--timeout and --memory-limit need worker processes"), std::string::npos) << r.err;
   r = test::run_cli(base + " --timeout 60 --memory-limit 4G --quiet --force");
   EXPECT_EQ(r.code, 0) << r.err;
+
+  // --resume where nothing was started (a requeued job's first try) starts.
+  const std::string fresh = (dir.path() / "fresh").string();
+  r = test::run_cli("run --methods lw.pca_box --bootstrap 0 --resume --out '" + fresh + "'");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("note: --resume: no " + fresh + "/journal.jsonl: starting the run"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "fresh" / "results.csv"));
 }
