@@ -28,11 +28,14 @@ std::vector<FailureGroup> failure_groups(const RunResult& run) {
   std::map<std::pair<std::string, std::string>, std::set<std::string>> messages;
   for (const auto& r : run.rows) {
     if (r.ok) continue;
-    const std::pair key{r.load_failed ? std::string() : r.method, reason_pattern(r.error)};
+    // A crash, a timeout or a memory failure says so before its message.
+    const std::string message =
+        r.failure == Failure::Error ? r.error : std::string(failure_name(r.failure)) + ": " + r.error;
+    const std::pair key{r.load_failed ? std::string() : r.method, reason_pattern(message)};
     auto [it, fresh] = groups.try_emplace(key);
     if (fresh) order.push_back(key);
     auto& g = it->second;
-    messages[key].insert(r.error);
+    messages[key].insert(message);
     if (std::find(g.samples.begin(), g.samples.end(), r.sample_id) == g.samples.end()) g.samples.push_back(r.sample_id);
     ++g.rows;
   }
