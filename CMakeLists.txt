@@ -47,6 +47,8 @@ target_compile_options(tb_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter
 
 # A small helper: every library target sees the repository root as include
 # root, so headers are included as "core/sample.hpp", "methods/method.hpp".
+include(cmake/tb_embed.cmake)
+
 function(tb_library name)
   add_library(${name} STATIC ${ARGN})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})

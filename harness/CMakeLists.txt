@@ -12,26 +12,9 @@ foreach(name IN LISTS TB_PIPELINE_FILES)
   list(APPEND TB_EMBEDDED_FILES harness/pipelines/${name}.yaml)
 endforeach()
 list(APPEND TB_EMBEDDED_FILES harness/audit/papers.yaml)
-# A pipeline file left out of the list would be silently missing from the binary.
-file(GLOB TB_FOUND_PIPELINES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS pipelines/*.yaml)
-foreach(file IN LISTS TB_FOUND_PIPELINES)
-  if(NOT file IN_LIST TB_EMBEDDED_FILES)
-    message(FATAL_ERROR "${file}: add it to TB_PIPELINE_FILES in harness/CMakeLists.txt")
-  endif()
-endforeach()
-set(TB_EMBEDDED_PATHS)
-foreach(file IN LISTS TB_EMBEDDED_FILES)
-  list(APPEND TB_EMBEDDED_PATHS ${PROJECT_SOURCE_DIR}/${file})
-endforeach()
-string(REPLACE ";" "|" TB_EMBEDDED_ARG "${TB_EMBEDDED_FILES}")
-set(TB_EMBEDDED_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/embedded_files_data.cpp)
-add_custom_command(OUTPUT ${TB_EMBEDDED_SOURCE}
-  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${TB_EMBEDDED_SOURCE} -DFILES=${TB_EMBEDDED_ARG}
-          -DHEADER=harness/embedded_files.hpp -DFUNCTION=embedded_files
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
-  DEPENDS ${TB_EMBEDDED_PATHS} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
-  COMMENT "Embedding the pipeline files and the audit's paper knowledge"
-  VERBATIM)
+tb_embed_files(TB_EMBEDDED_SOURCE FILES ${TB_EMBEDDED_FILES} LISTED_IN "TB_PIPELINE_FILES, harness/CMakeLists.txt"
+  FOUND_GLOB pipelines/*.yaml HEADER harness/embedded_files.hpp FUNCTION embedded_files
+  COMMENT "Embedding the pipeline files and the audit's paper knowledge")
 
 tb_library(tb_harness ${TB_HARNESS_SOURCES} ${TB_EMBEDDED_SOURCE})
 target_link_libraries(tb_harness PUBLIC tb_core tb_methods tb_datasets tb_synthetic

@@ -8,27 +8,12 @@ file(GLOB TB_SYNTH_SOURCES CONFIGURE_DEPENDS *.cpp)
 # under crops/ and its name here.
 set(TB_CROP_FILES eggplant-kinect maranta-mvs dieffenbachia-mvs corn-tof-v3 lettuce-kinect corn-kinect)
 set(TB_CROP_PATHS)
-set(TB_CROP_ABSOLUTE)
 foreach(name IN LISTS TB_CROP_FILES)
   list(APPEND TB_CROP_PATHS synthetic/crops/${name}.yaml)
-  list(APPEND TB_CROP_ABSOLUTE ${PROJECT_SOURCE_DIR}/synthetic/crops/${name}.yaml)
 endforeach()
-# A crop file left out of the list would be silently missing from the binary.
-file(GLOB TB_FOUND_CROPS RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS crops/*.yaml)
-foreach(file IN LISTS TB_FOUND_CROPS)
-  if(NOT file IN_LIST TB_CROP_PATHS)
-    message(FATAL_ERROR "${file}: add it to TB_CROP_FILES in synthetic/CMakeLists.txt")
-  endif()
-endforeach()
-string(REPLACE ";" "|" TB_CROP_ARG "${TB_CROP_PATHS}")
-set(TB_CROP_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/embedded_crops_data.cpp)
-add_custom_command(OUTPUT ${TB_CROP_SOURCE}
-  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${TB_CROP_SOURCE} -DFILES=${TB_CROP_ARG}
-          -DHEADER=synthetic/crop_file.hpp -DFUNCTION=embedded_crop_files
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
-  DEPENDS ${TB_CROP_ABSOLUTE} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
-  COMMENT "Embedding the presets' crop files"
-  VERBATIM)
+tb_embed_files(TB_CROP_SOURCE FILES ${TB_CROP_PATHS} LISTED_IN "TB_CROP_FILES, synthetic/CMakeLists.txt"
+  FOUND_GLOB crops/*.yaml HEADER synthetic/crop_file.hpp FUNCTION embedded_crop_files
+  COMMENT "Embedding the presets' crop files")
 
 tb_library(tb_synthetic ${TB_SYNTH_SOURCES} ${TB_CROP_SOURCE})
 target_link_libraries(tb_synthetic PUBLIC tb_core PRIVATE fmt::fmt Boost::headers CGAL::CGAL embree TBB::tbb yaml-cpp)
