@@ -35,6 +35,11 @@ std::vector<int> cluster_ids(std::span<const std::string> labels) {
   std::map<std::string, int> ids;
   std::vector<int> out;
   out.reserve(labels.size());
+  if (labels.size() > 1 && !labels.front().empty() &&
+      std::all_of(labels.begin(), labels.end(), [&](const std::string& l) { return l == labels.front(); })) {
+    for (std::size_t i = 0; i < labels.size(); ++i) out.push_back(static_cast<int>(i));
+    return out;
+  }
   int next = 0;
   for (const auto& l : labels) {
     if (l.empty()) {

@@ -47,7 +47,10 @@
 namespace tb {
 
 // Cluster ids 0..k-1 from labels (first appearance order); an empty label
-// is a cluster of its own (an ungrouped sample).
+// is a cluster of its own (an ungrouped sample). One label shared by every
+// one of several samples (a preset's single grouping, eggplant-kinect's
+// "leaf") says nothing about nesting: then each sample is its own cluster,
+// since one cluster would leave no interval and decide nothing.
 [[nodiscard]] std::vector<int> cluster_ids(std::span<const std::string> labels);
 
 // The resampling indices shared by every comparison of one decision: B

@@ -94,13 +94,6 @@ ComparisonRow judge(const std::string& method, Trait trait, const std::string& m
     auto g = groups.find(p.sample);
     labels.push_back(g == groups.end() ? std::string() : g->second);
   }
-  // One group holding every sample (a preset's one grouping label, e.g.
-  // eggplant-kinect's "leaf") says nothing about nesting; clustering on it
-  // would leave one cluster and no interval, so that nothing could ever be
-  // judged worse. Then each sample is its own cluster.
-  if (labels.size() > 1 && !labels.front().empty() &&
-      std::all_of(labels.begin(), labels.end(), [&](const std::string& l) { return l == labels.front(); }))
-    std::fill(labels.begin(), labels.end(), std::string());
   row.tolerance = pct ? 100.0 * tol / median_of(truths) : tol;
   row.n = d.size();
   row.baseline = mean_of(base_loss);

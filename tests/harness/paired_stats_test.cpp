@@ -160,4 +160,8 @@ TEST(PairedStats, ClusterIdsFollowFirstAppearanceAndUngroupedStandAlone) {
   const std::vector<std::string> labels = {"b", "a", "b", "", "", "a"};
   const std::vector<int> expected = {0, 1, 0, 2, 3, 1};
   EXPECT_EQ(cluster_ids(labels), expected);
+  // One label for every sample is no nesting: each sample alone.
+  const std::vector<std::string> one = {"leaf", "leaf", "leaf"};
+  EXPECT_EQ(cluster_ids(one), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(cluster_ids(std::vector<std::string>{"leaf"}), std::vector<int>{0});
 }
