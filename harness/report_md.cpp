@@ -145,24 +145,23 @@ std::string agreement_without_truth(const RunResult& run) {
       md += "| a | b | n | mean b − a | LoA | mean |b − a| / mean % |\n| --- | --- | ---: | ---: | --- | ---: |\n";
       for (auto a = by_method.begin(); a != by_method.end(); ++a)
         for (auto b = std::next(a); b != by_method.end(); ++b) {
-          std::vector<double> d;
+          std::vector<double> va, vb;
           double rel = 0.0;
-          for (const auto& [id, va] : a->second)
-            if (const auto vb = b->second.find(id); vb != b->second.end()) {
-              d.push_back(vb->second - va);
-              const double mean = 0.5 * (va + vb->second);
-              rel += mean != 0.0 ? std::abs(vb->second - va) / std::abs(mean) : 0.0;
+          for (const auto& [id, x] : a->second)
+            if (const auto y = b->second.find(id); y != b->second.end()) {
+              va.push_back(x);
+              vb.push_back(y->second);
+              const double mean = 0.5 * (x + y->second);
+              rel += mean != 0.0 ? std::abs(y->second - x) / std::abs(mean) : 0.0;
             }
-          if (d.empty()) continue;
-          double m = 0.0, ss = 0.0;
-          for (double x : d) m += x;
-          m /= static_cast<double>(d.size());
-          for (double x : d) ss += (x - m) * (x - m);
-          const double sd = d.size() > 1 ? std::sqrt(ss / static_cast<double>(d.size() - 1)) : std::nan("");
-          md += fmt::format("| `{}` | `{}` | {} | {} | {} to {} | {} |\n", a->first, b->first, d.size(),
-                            format_significant(m * u.per_si, 4), format_significant((m - 1.96 * sd) * u.per_si, 4),
-                            format_significant((m + 1.96 * sd) * u.per_si, 4),
-                            format_significant(100.0 * rel / static_cast<double>(d.size()), 3));
+          if (va.empty()) continue;
+          // Method a in the place of the truth: bias = mean(b - a), and the
+          // Bland-Altman limits of harness/metrics.hpp.
+          md += fmt::format("| `{}` | `{}` | {} | {} | {} to {} | {} |\n", a->first, b->first, va.size(),
+                            format_significant(bias(va, vb) * u.per_si, 4),
+                            format_significant(loa_low(va, vb) * u.per_si, 4),
+                            format_significant(loa_high(va, vb) * u.per_si, 4),
+                            format_significant(100.0 * rel / static_cast<double>(va.size()), 3));
         }
       md += "\n";
     }
