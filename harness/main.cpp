@@ -19,6 +19,8 @@
 //   traitbench history [--trait T] [--out DIR] [--repository DIR]
 //   traitbench select (--dataset DIR | --crop NAME|FILE [--count N]) --trait T[,T...] [--methods GLOB | --pipeline NAME]
 //                     [--rope X ...] [--out OUT] [--json] [--seed S] [--until-decided MAX] [--cluster file|group|none]
+//   traitbench twin --real DIR --crop FILE --trait T[,T...] [--methods GLOB] [--count N] [--rope X ...]
+//                   [--out OUT] [--json] [--seed S] [--cluster file|group|none]
 // Exit status: 0 done (a method that declined its data is a result, not a
 // failure of the command); 1 unreadable input or a failed write; 2 usage.
 // This file only declares the commands and their options and dispatches;
@@ -255,6 +257,30 @@ int main(int argc, char** argv) {
   select_cmd->add_option("--bootstrap", sla.bootstrap, "bootstrap resamples of the paired intervals")
       ->default_val(2000)->check(CLI::Range(0, 1000000));
 
+  auto* twin_cmd = app.add_subcommand(
+      "twin", "does a crop file's synthetic twin predict the real data's ranking? select on both, Kendall tau, error gaps");
+  TwinArgs ta;
+  twin_cmd->add_option("--real", ta.real, "the real dataset folder (manifest.csv with truth)")->required();
+  twin_cmd->add_option("--crop", ta.select.crop, "the twin: a crop file (or a preset name) imitating the real data")
+      ->required();
+  twin_cmd->add_option("--count", ta.select.count, "synthetic samples (default: the crop's count)")
+      ->check(CLI::Range(1, 100000));
+  twin_cmd->add_option("--trait", ta.select.traits, "trait id(s), comma-separated (traitbench list traits)")->required();
+  twin_cmd->add_option("--methods", ta.select.methods, "comma-separated method id globs")->default_val("*");
+  twin_cmd->add_option("--rope", ta.select.ropes, "region of practical equivalence, as for select (repeatable)");
+  twin_cmd->add_option("--cluster", ta.select.cluster, "file (default) | group | none, on both sides, as for select")
+      ->default_val("file");
+  twin_cmd->add_option("--out", ta.out, "output folder: twin.md, twin.json, real/, synthetic/")
+      ->default_val("traitbench-twin");
+  twin_cmd->add_flag("--json", ta.json, "print twin.json's array");
+  twin_cmd->add_flag("--no-check", ta.select.no_check, "skip the real dataset's checks (`traitbench check`)");
+  twin_cmd->add_option("--seed", ta.select.seed, "seed of the methods, the twin's samples and the bootstrap")
+      ->default_val("1");
+  twin_cmd->add_option("--jobs", ta.select.jobs, "parallel samples (0: all cores)")->default_val(0)
+      ->check(CLI::Range(0, 1024));
+  twin_cmd->add_option("--bootstrap", ta.select.bootstrap, "bootstrap resamples of the paired intervals")
+      ->default_val(2000)->check(CLI::Range(0, 1000000));
+
   auto* audit_cmd = app.add_subcommand("audit", "recompute the papers' printed figures from their rows");
   AuditArgs aa;
   audit_cmd->add_option("dir", aa.dir, "folder of paper-table CSVs (default: ../shared/paper-tables)");
@@ -299,6 +325,10 @@ int main(int argc, char** argv) {
     if (select_cmd->parsed()) {
       sla.command_line = command_line;
       return select_command(sla);
+    }
+    if (twin_cmd->parsed()) {
+      ta.select.command_line = command_line;
+      return twin_command(ta);
     }
     if (history_cmd->parsed()) return history_command(ha);
   } catch (const Error& e) {

@@ -236,6 +236,27 @@ double kendall_tau_b(std::span<const double> x, std::span<const double> y) {
   return denom > 0.0 ? (concordant - discordant) / denom : kNaN;
 }
 
+double kendall_tau_exact_p(std::span<const double> x, std::span<const double> y) {
+  const double observed = kendall_tau_b(x, y);
+  if (!std::isfinite(observed) || x.size() > 10) return kNaN;
+  std::vector<double> perm(y.begin(), y.end());
+  std::sort(perm.begin(), perm.end());
+  // Every ordering of y's values once (std::next_permutation skips
+  // repeated orderings of equal values), weighted by how many of the n!
+  // index permutations give it: prod(multiplicity!) each.
+  double weight = 1.0;
+  for (std::size_t i = 0, run = 1; i < perm.size(); ++i) {
+    run = (i > 0 && perm[i] == perm[i - 1]) ? run + 1 : 1;
+    weight *= static_cast<double>(run);
+  }
+  double extreme = 0.0, total = 0.0;
+  do {
+    total += weight;
+    if (std::abs(kendall_tau_b(x, perm)) >= std::abs(observed) - 1e-12) extreme += weight;
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  return extreme / total;
+}
+
 double mean_of(std::span<const double> x) {
   if (x.empty()) return kNaN;
   return std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());

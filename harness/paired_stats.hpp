@@ -113,6 +113,12 @@ struct McNemarResult {
 
 // Kendall's tau-b of two equally long score lists (NaN when either is constant).
 [[nodiscard]] double kendall_tau_b(std::span<const double> x, std::span<const double> y);
+// Its exact two-sided p-value under independence: the fraction of the n!
+// orderings of y (x fixed) whose |tau-b| is at least the observed one (ties
+// kept as ties; a 1e-12 margin counts equal values as equal). NaN when tau
+// is, or n > 10 (enumeration would take too long; use more methods with a
+// normal approximation elsewhere).
+[[nodiscard]] double kendall_tau_exact_p(std::span<const double> x, std::span<const double> y);
 
 // Sample mean and sd (n - 1); NaN where undefined.
 [[nodiscard]] double mean_of(std::span<const double> x);

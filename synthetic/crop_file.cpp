@@ -346,7 +346,24 @@ const std::vector<Key>& table() {
               "least camera distance", "ours (framing the plant)")
         .real("mvs.crop_radius_m", [](Preset& p) -> double& { return p.mvs_crop_radius; }, open(0, 1), "m",
               "multi-view stereo scans keep the points within this distance of the axis",
-              "ours: mvs-ornamentals II-D's 0.5 m cube");
+              "ours: mvs-ornamentals II-D's 0.5 m cube")
+        .real("mvs.density_per_m2", [](Preset& p) -> double& { return p.mvs_density; }, open_closed(0, 1e8), "1/m2",
+              "candidate surface samples per m^2, on each side of a surface, before holes",
+              "ours: ~1 mm spacing, within mvs-ornamentals III-B's average point distances of 0.5 and 2 mm")
+        .real("mvs.noise_sd_m", [](Preset& p) -> double& { return p.mvs_noise_sd; }, closed(0, 0.05), "m",
+              "Gaussian noise of every point, per axis", "ours (\"small noise\")")
+        .real("mvs.leaf_thickening_m", [](Preset& p) -> double& { return p.mvs_leaf_thickening; }, closed(0, 0.05), "m",
+              "half-width of the uniform offset of leaf points along the normal",
+              "ours, after mvs-ornamentals III-A: \"CMVS may produce redundant points, causing leaves to be thicker "
+              "than real\"")
+        .real("mvs.contrast_reference", [](Preset& p) -> double& { return p.mvs_contrast_reference; },
+              open_closed(0, 10), "",
+              "texture contrast at which 63 % of samples survive matching; higher: more holes in weakly textured "
+              "surfaces",
+              "ours")
+        .integer("mvs.cameras_per_ring", [](Preset& p) -> int& { return p.mvs_cameras_per_ring; }, closed(1, 1000),
+                 "cameras", "cameras on each of the two rings (20 and 50 deg elevation), evenly spaced in azimuth",
+                 "ours: 2 x 24 = 48 views, within mvs-ornamentals III-A's 47-102 images");
     return t;
   }();
   return t.keys();

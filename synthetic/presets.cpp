@@ -183,6 +183,11 @@ SyntheticSample make_sample(const Preset& preset, int index, std::uint64_t seed,
       m.seed = scan_seed;
       m.target = Vec3(0, 0, preset.mvs_target_height_fraction * top);
       m.distance = std::max(preset.mvs_min_distance, preset.mvs_distance_per_height * top);
+      m.density = preset.mvs_density;
+      m.noise_sd = preset.mvs_noise_sd;
+      m.leaf_thickening = preset.mvs_leaf_thickening;
+      m.contrast_reference = preset.mvs_contrast_reference;
+      m.cameras_per_ring = preset.mvs_cameras_per_ring;
       const RayCaster caster(s.model.scene);
       s.scan = crop_to_setup(scan_mvs(caster, m), preset.mvs_crop_radius);
       break;

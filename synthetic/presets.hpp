@@ -63,6 +63,15 @@ struct Preset {
   double mvs_distance_per_height = 1.5;
   double mvs_min_distance = 0.6;  // m
   double mvs_crop_radius = 0.4;   // m
+  // The reconstruction itself (sensor_mvs.hpp's MvsOptions, same defaults):
+  // candidate samples per m^2 before holes, Gaussian noise per axis, the
+  // leaves' thickening, the texture contrast at which 63 % of samples
+  // survive (lower: fewer holes), and the cameras of each of the two rings.
+  double mvs_density = 1e6;                // 1/m^2
+  double mvs_noise_sd = 0.0005;            // m
+  double mvs_leaf_thickening = 0.0003;     // m
+  double mvs_contrast_reference = 0.02;
+  int mvs_cameras_per_ring = 24;
 };
 
 // The built-in presets (synthetic/crops/*.yaml, in their listed order).

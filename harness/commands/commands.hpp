@@ -16,6 +16,7 @@
 #include "harness/progress.hpp"
 #include "harness/run_comparison.hpp"
 #include "harness/register_cli.hpp"
+#include "harness/select.hpp"
 #include "harness/synth.hpp"
 
 namespace tb {
@@ -157,6 +158,30 @@ struct SelectArgs {
   std::string command_line;
 };
 int select_command(const SelectArgs& args);
+// What select_command does before it prints: runs, decides, writes OUT's
+// files. `status` 2 on a usage error or an unreadable input (printed on
+// stderr; nothing else filled); `text` what the terminal shows without --json.
+struct SelectOutcome {
+  int status = 0;
+  std::vector<TraitSelection> selections;
+  std::vector<ResultRow> rows;
+  std::vector<std::string> context;  // select.md's first lines
+  std::string text;
+};
+[[nodiscard]] SelectOutcome select_and_write(const SelectArgs& args);
+
+// `twin --real DIR --crop FILE --trait T [...]` (harness/twin.hpp): select on
+// the real dataset (OUT/real) and on the crop's synthetic twin (OUT/synthetic)
+// with the same methods, seed and ROPE, then twin.md and twin.json: Kendall
+// tau of the rankings, each method's real-minus-synthetic error, the pair
+// verdicts side by side.
+struct TwinArgs {
+  SelectArgs select;  // --crop, --count, --trait, --methods, --rope, --cluster, --seed, --bootstrap, --jobs
+  std::string real;   // the real dataset
+  std::string out = "traitbench-twin";
+  bool json = false;
+};
+int twin_command(const TwinArgs& args);
 
 // `history [--trait T] [--out DIR] [--repository DIR]`.
 struct HistoryArgs {

@@ -68,7 +68,8 @@ bool all_decided(const std::vector<TraitSelection>& s) {
 
 }  // namespace
 
-int select_command(const SelectArgs& a) {
+SelectOutcome select_and_write(const SelectArgs& a) {
+  SelectOutcome outcome;
   SelectOptions so;
   std::vector<const Method*> methods;
   Dataset first;
@@ -110,13 +111,15 @@ int select_command(const SelectArgs& a) {
     }
   } catch (const Error& e) {
     fmt::print(stderr, "traitbench: {}\n", e.what());
-    return 2;
+    outcome.status = 2;
+    return outcome;
   }
   try {
     if (!crop) first = read_dataset(a.dataset);
   } catch (const Error& e) {
     fmt::print(stderr, "traitbench: {}\n", e.what());
-    return 2;
+    outcome.status = 2;
+    return outcome;
   }
   // A readable dataset is checked before any work, as `run` does: an error
   // that would silently give wrong answers stops it (exit 1).
@@ -210,22 +213,32 @@ int select_command(const SelectArgs& a) {
   ctx.extra_files.emplace_back("select.json", selection_json(selections) + "\n");
   (void)write_run_outputs(a.out, run, ctx);
 
-  if (a.json) {
-    fmt::print("{}\n", selection_json(selections));
-    return 0;
-  }
   std::size_t failed = 0;
   for (const auto& r : run.rows) failed += !r.ok;
-  fmt::print("{}: {} samples x {} methods, {} result rows ({} failed), {:.2f} s\n\n",
-             preset.empty() ? first.name : preset, run.samples, methods.size(), run.rows.size(), failed,
-             run.wall_seconds);
+  std::string& text = outcome.text;
+  text += fmt::format("{}: {} samples x {} methods, {} result rows ({} failed), {:.2f} s\n\n",
+                      preset.empty() ? first.name : preset, run.samples, methods.size(), run.rows.size(), failed,
+                      run.wall_seconds);
   if (!preset.empty())
-    for (const auto& l : data_lines) fmt::print("{}\n", l);
-  fmt::print("{}\n\n", cluster_line);  // what "clusters" below means
-  fmt::print("{}", selection_text(selections));
-  fmt::print("wrote {0}/select.md, {0}/select.json, {0}/plots/select_*.png and the run files ({0}/results.csv, "
-             "report.md, run.json)\n",
-             a.out);
+    for (const auto& l : data_lines) text += l + "\n";
+  text += cluster_line + "\n\n";  // what "clusters" below means
+  text += selection_text(selections);
+  text += fmt::format("wrote {0}/select.md, {0}/select.json, {0}/plots/select_*.png and the run files "
+                      "({0}/results.csv, report.md, run.json)\n",
+                      a.out);
+  outcome.selections = std::move(selections);
+  outcome.rows = std::move(run.rows);
+  outcome.context = std::move(context);
+  return outcome;
+}
+
+int select_command(const SelectArgs& a) {
+  const SelectOutcome o = select_and_write(a);
+  if (o.status != 0) return o.status;
+  if (a.json)
+    fmt::print("{}\n", selection_json(o.selections));
+  else
+    fmt::print("{}", o.text);
   return 0;
 }
 

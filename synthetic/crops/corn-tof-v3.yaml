@@ -45,3 +45,8 @@ mvs:  # the multi-view stereo camera rings (sensor mvs)
   distance_per_height: 1.5            # camera distance as a multiple of the plant's top; number in (0, 10]; source: ours (framing the plant)
   min_distance_m: 0.6                 # least camera distance; number in (0, 10] m; source: ours (framing the plant)
   crop_radius_m: 0.4                  # multi-view stereo scans keep the points within this distance of the axis; number in (0, 1) m; source: ours: mvs-ornamentals II-D's 0.5 m cube
+  density_per_m2: 1000000             # candidate surface samples per m^2, on each side of a surface, before holes; number in (0, 100000000] 1/m2; source: ours: ~1 mm spacing, within mvs-ornamentals III-B's average point distances of 0.5 and 2 mm
+  noise_sd_m: 0.0005                  # Gaussian noise of every point, per axis; number in [0, 0.05] m; source: ours ("small noise")
+  leaf_thickening_m: 0.0003           # half-width of the uniform offset of leaf points along the normal; number in [0, 0.05] m; source: ours, after mvs-ornamentals III-A: "CMVS may produce redundant points, causing leaves to be thicker than real"
+  contrast_reference: 0.02            # texture contrast at which 63 % of samples survive matching; higher: more holes in weakly textured surfaces; number in (0, 10]; source: ours
+  cameras_per_ring: 24                # cameras on each of the two rings (20 and 50 deg elevation), evenly spaced in azimuth; integer in [1, 1000] cameras; source: ours: 2 x 24 = 48 views, within mvs-ornamentals III-A's 47-102 images

@@ -88,6 +88,27 @@ TEST(PairedStats, KendallTauBMatchesScipy) {
   EXPECT_DOUBLE_EQ(kendall_tau_b(x, rev), -1.0);
 }
 
+// tests/harness/oracles/paired_stats_oracle.txt: kendall5, kendall7 (SciPy's exact distribution).
+TEST(PairedStats, KendallExactPValueMatchesScipy) {
+  const std::vector<double> x5 = {1, 2, 3, 4, 5}, y5 = {2, 1, 3, 5, 4};
+  EXPECT_NEAR(kendall_tau_b(x5, y5), 0.6, 1e-12);
+  EXPECT_NEAR(kendall_tau_exact_p(x5, y5), 0.23333333333333334, 1e-12);
+  const std::vector<double> x7 = {1, 2, 3, 4, 5, 6, 7}, y7 = {3, 1, 2, 7, 5, 4, 6};
+  EXPECT_NEAR(kendall_tau_b(x7, y7), 0.4285714285714286, 1e-12);
+  EXPECT_NEAR(kendall_tau_exact_p(x7, y7), 0.2388888888888889, 1e-12);
+  // Perfect agreement of 5: 2 of 120 orderings are as extreme (itself and its reverse).
+  EXPECT_NEAR(kendall_tau_exact_p(x5, x5), 2.0 / 120.0, 1e-15);
+  // Two methods: every ordering is as extreme as any other.
+  const std::vector<double> two = {1, 2};
+  EXPECT_DOUBLE_EQ(kendall_tau_exact_p(two, two), 1.0);
+  // Too many to enumerate, or a constant list: NaN, not a made-up number.
+  const std::vector<double> eleven = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+  EXPECT_TRUE(std::isnan(kendall_tau_exact_p(eleven, eleven)));
+  const std::vector<double> flat = {1, 1, 1};
+  const std::vector<double> three = {1, 2, 3};
+  EXPECT_TRUE(std::isnan(kendall_tau_exact_p(three, flat)));
+}
+
 TEST(PairedStats, IdenticalLossesGiveAZeroIntervalAndAConstantShiftItself) {
   const std::vector<double> zero(30, 0.0), shift(30, 0.003);
   std::vector<int> cl(30);

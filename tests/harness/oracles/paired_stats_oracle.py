@@ -45,3 +45,10 @@ print("equivalence m=0.2 s=1 rope=0.5 n", repr(float((z * 1 / (0.5 - 0.2)) ** 2)
 # Kendall tau-b with ties.
 x = [1, 2, 3, 4, 5, 6, 7, 8]; y = [2, 1, 4, 3, 6, 6, 8, 7]
 print("kendall_tau_b", repr(float(stats.kendalltau(x, y).statistic)))
+
+# Kendall's tau-b with its exact two-sided p-value (no ties: SciPy's exact
+# distribution), two rankings of 5 and of 7 methods.
+for name, x, y in (("kendall5", [1, 2, 3, 4, 5], [2, 1, 3, 5, 4]),
+                   ("kendall7", [1, 2, 3, 4, 5, 6, 7], [3, 1, 2, 7, 5, 4, 6])):
+    r = stats.kendalltau(x, y, method="exact")
+    print(name, "tau", repr(float(r.statistic)), "p", repr(float(r.pvalue)))
