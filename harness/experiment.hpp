@@ -113,6 +113,12 @@ struct PublishedSpec {
   std::map<std::string, std::string> traits;   // CSV trait name -> our trait id
   std::map<std::string, std::string> methods;  // CSV trait name (or our trait id) -> method id (CSV without a method column)
   std::string unit, unit_column;               // the published column's unit (dimensional metrics)
+  // The paper's n of each row (issue 17: both sides' n): the row's `n`
+  // column when the table has one; else, with n_from, the rows of that
+  // per-item table (same folder) that agree with the row on every column
+  // the two tables share (Table I's averages: the leaves of Table I's
+  // per-leaf rows of the same method, species and sample).
+  std::string n_from;
 };
 
 struct RowsSpec {

@@ -15,6 +15,7 @@
 #include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/format.hpp"
+#include "core/parse.hpp"
 #include "core/units.hpp"
 #include "harness/calibration.hpp"
 #include "harness/metrics.hpp"
@@ -25,6 +26,9 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// Issue 17: a figure of ours on fewer items than this is not set beside a paper's.
+constexpr std::size_t kMinComparable = 5;
 
 // Report tables: four significant digits, "–" for a missing value.
 std::string num(double v) { return format_significant(v, 4); }
@@ -284,11 +288,34 @@ std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, c
     bo.seed = e.seed;
     by_group = summarize(main.run, bo, true);
   }
+  std::optional<CsvTable> n_table;
+  if (!p.n_from.empty()) n_table = read_csv(ctx.paper_tables / p.n_from);
+  // The paper's n of a row (PublishedSpec::n_from); 0: not known.
+  const auto paper_n = [&](const std::vector<std::string>& row) -> std::size_t {
+    if (table.column("n") >= 0) {
+      int n = 0;
+      return parse_int(cell(table, row, "n"), n) && n > 0 ? static_cast<std::size_t>(n) : 0;
+    }
+    if (!n_table) return 0;
+    std::vector<std::pair<int, std::string>> shared;  // n_table column, this row's value
+    for (std::size_t c = 0; c < table.header.size(); ++c)
+      if (const int k = n_table->column(table.header[c]); k >= 0) shared.emplace_back(k, row[c]);
+    std::size_t n = 0;
+    for (const auto& r : n_table->rows)
+      n += std::all_of(shared.begin(), shared.end(),
+                       [&](const auto& kv) { return r[static_cast<std::size_t>(kv.first)] == kv.second; });
+    return n;
+  };
   std::string md = fmt::format("\n## Against the paper ({}, `{}`)\n\n", p.file, p.metric);
   if (!p.group.empty()) md += "Per group of samples (the paper's samples are our groups; its leaves are not ours, so "
                               "only the group figures compare).\n\n";
-  md += fmt::format("| method | trait |{} published {} | ours {} [95 % CI] | r2_identity | MAPE % | RMSE | bias | n |\n"
-                    "| --- | --- |{} ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
+  md += fmt::format("n: the items each side's figure averages (ours: scored rows, of the true items there were). A row "
+                    "of ours scored on fewer than {} items, or on fewer than half the paper's n, is **not comparable**: "
+                    "its figures are not printed beside the paper's.{}\n\n",
+                    kMinComparable,
+                    p.n_from.empty() ? "" : fmt::format(" The paper's n: its rows in `{}` for the same item.", p.n_from));
+  md += fmt::format("| method | trait |{} published {} | ours {} [95 % CI] | r2_identity | MAPE % | RMSE | bias | n (paper / ours) |\n"
+                    "| --- | --- |{} ---: | ---: | ---: | ---: | ---: | ---: | --- |\n",
                     p.group.empty() ? "" : " group |", p.metric, p.metric, p.group.empty() ? "" : " --- |");
   std::set<std::string> shown_groups;
   for (const auto& row : table.rows) {
@@ -316,8 +343,6 @@ std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, c
       continue;
     }
     shown_groups.insert(group);
-    const auto u = display_unit(s->trait);
-    const auto& ours = s->agreement.at(p.metric);
     // Dimensional metrics in the published column's unit.
     double scale = 1.0;
     std::string unit_note;
@@ -327,11 +352,22 @@ std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, c
       scale = 1.0 / si_per_published_unit(unit, p.file);
       unit_note = " " + unit;
     }
+    const std::size_t theirs = paper_n(row);
+    const std::size_t n = s->agreement.n;
+    const std::string n_cell = fmt::format("{} / {}{}", theirs ? std::to_string(theirs) : std::string("–"), n,
+                                           s->n_truth != n ? fmt::format(" (of {} true)", s->n_truth) : "");
+    if (n < kMinComparable || (theirs > 0 && 2 * n < theirs)) {
+      md += fmt::format("| `{}` | {} |{} {}{} | **not comparable** (scored on {}) | | | | | {} |\n", id, trait, gcol,
+                        published, unit_note, n, n_cell);
+      continue;
+    }
+    const auto u = display_unit(s->trait);
+    const auto& ours = s->agreement.at(p.metric);
     md += fmt::format("| `{}` | {} |{} {}{} | {:.4g} [{:.4g}, {:.4g}]{} | {:.4f} | {} | {} {} | {} {} | {} |\n", id,
                       trait, gcol, published, unit_note, ours.value * scale, ours.ci95.low * scale,
                       ours.ci95.high * scale, unit_note, s->agreement.at("r2_identity").value,
                       num(s->agreement.at("mape").value), num(s->agreement.at("rmse").value * u.per_si), u.name,
-                      num(s->agreement.at("bias").value * u.per_si), u.name, s->agreement.n);
+                      num(s->agreement.at("bias").value * u.per_si), u.name, n_cell);
   }
   if (p.per_item) {
     // Each sample's own value, per group, a column per method (Table I's layout).

@@ -69,7 +69,7 @@ SettingsById read_settings(const ExperimentSpec& e, const Value& v) {
 PublishedSpec read_published(const Value& p) {
   p.expect_map("expected a mapping (or a list of them)");
   p.expect_keys({"file", "metric", "column", "trait", "group", "per_item", "method_prefix", "traits", "methods",
-                 "unit", "unit_column"});
+                 "unit", "unit_column", "n_from"});
   PublishedSpec ps;
   ps.file = p.get<std::string>("file", "");
   ps.metric = p.get<std::string>("metric", "r2");
@@ -82,6 +82,7 @@ PublishedSpec read_published(const Value& p) {
   ps.methods = checked_map(p, "methods", check_method);
   ps.unit = p.get<std::string>("unit", "");
   ps.unit_column = p.get<std::string>("unit_column", "");
+  ps.n_from = p.get<std::string>("n_from", "");
   if (const auto u = p.find("unit")) check_unit(*u);
   if (ps.file.empty()) p.fail_at("file", "required");
   if (!find_metric(ps.metric)) p.fail_at("metric", "unknown metric '" + ps.metric + "'");

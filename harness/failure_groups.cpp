@@ -27,7 +27,9 @@ std::vector<FailureGroup> failure_groups(const RunResult& run) {
   std::map<std::pair<std::string, std::string>, FailureGroup> groups;
   std::map<std::pair<std::string, std::string>, std::set<std::string>> messages;
   for (const auto& r : run.rows) {
-    if (r.ok) continue;
+    // A true leaf the segmentation never delivered is coverage (the
+    // summaries' n_unmatched), not a failure of the method.
+    if (r.ok || r.failure == Failure::NotFound) continue;
     // A crash, a timeout or a memory failure says so before its message.
     const std::string message =
         r.failure == Failure::Error ? r.error : std::string(failure_name(r.failure)) + ": " + r.error;

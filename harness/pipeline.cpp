@@ -65,10 +65,30 @@ PlantUnitOutput stopped_plant(const Sample& meta) {
   return out;
 }
 
+// Coverage (issue 17): the true leaves of a plant pipeline's plant that no
+// matched part measured get rows too, status not_found, every leaf method's
+// traits, `why` in the error; so a leaf that was never found is counted
+// (n_unmatched) instead of silently missing from the scored rows.
+void add_not_found_rows(std::vector<ResultRow>& rows, const PlantSource* plant, const std::set<int>& measured,
+                        const PipelineRunContext& context, const std::string& why) {
+  const Pipeline& p = *context.pipeline;
+  if (!plant || p.level == Level::Leaf) return;
+  for (const auto* l : plant->leaves) {
+    if (l->label && measured.count(*l->label)) continue;
+    for (const Method* m : context.methods) {
+      if (m->level != Level::Leaf) continue;
+      MethodOutcome outcome;
+      outcome.error = fmt::format("{}: pipeline {}: {}", m->id, p.name, why);
+      outcome.failure = Failure::NotFound;
+      add_method_rows(rows, l->meta, *m, outcome);
+    }
+  }
+}
+
 // The rows of the pipeline's own-level methods on a plant that stopped
-// (out.plant.error says where).
+// (out.plant.error says where), and its true leaves as not found.
 void add_stopped_rows(PlantUnitOutput& out, const Sample& meta, const PipelineRunContext& context,
-                      Failure failure = Failure::Error) {
+                      const PlantSource* plant, Failure failure = Failure::Error) {
   const Pipeline& p = *context.pipeline;
   for (const Method* m : context.methods) {
     if (m->level != p.level) continue;
@@ -77,6 +97,7 @@ void add_stopped_rows(PlantUnitOutput& out, const Sample& meta, const PipelineRu
     outcome.failure = failure;
     add_method_rows(out.rows, meta, *m, outcome);
   }
+  add_not_found_rows(out.rows, plant, {}, context, "the plant's pipeline stopped before its leaves: " + out.plant.error);
 }
 
 }  // namespace
@@ -202,7 +223,7 @@ PlantUnitOutput run_plant_unit(const PlantUnit& unit, const PipelineRunContext& 
     add_method_rows(out.rows, plant.source.meta, *m, run_one(*m, *sample, call));
   }
   if (!out.plant.ok) {
-    add_stopped_rows(out, plant.source.meta, context);
+    add_stopped_rows(out, plant.source.meta, context, &plant);
     return out;
   }
   out.plant.points = sample->cloud.size();
@@ -222,9 +243,18 @@ PlantUnitOutput run_plant_unit(const PlantUnit& unit, const PipelineRunContext& 
   }
   const bool has_leaf_methods =
       std::any_of(methods.begin(), methods.end(), [](const Method* m) { return m->level == Level::Leaf; });
-  if (!has_leaf_methods || !out.plant.segmentation) return out;
+  if (!has_leaf_methods) return out;
+  if (!out.plant.segmentation) {
+    add_not_found_rows(out.rows, &plant, {}, context,
+                       !has_leaf_parts ? "the segmentation delivered no leaf parts"
+                       : !out.plant.error.empty() ? "the segmentation could not be scored: " + out.plant.error
+                                                  : "no labelled reference to match the predicted leaves against");
+    return out;
+  }
+  std::set<int> measured;
   for (const auto& match : out.plant.segmentation->matches) {
     if (match.true_label == 0) continue;
+    measured.insert(match.true_label);
     Sample leaf;
     const SampleSource* row = nullptr;
     for (const auto* l : plant.leaves)
@@ -252,6 +282,8 @@ PlantUnitOutput run_plant_unit(const PlantUnit& unit, const PipelineRunContext& 
       add_method_rows(out.rows, leaf, *m, run_one(*m, leaf, call));
     }
   }
+  add_not_found_rows(out.rows, &plant, measured, context,
+                     "no predicted leaf matches this true leaf (mutual majority, harness/organ_match.hpp)");
   return out;
 }
 
@@ -386,11 +418,14 @@ PlantUnitOutput failed_plant_unit(const PlantUnit& unit, const PipelineRunContex
                                   const std::string& message, Failure failure) {
   Sample meta;
   meta.id = unit.plant_id;
-  if (unit.plant < context.plants.size() && context.plants[unit.plant].source.meta.id == unit.plant_id)
-    meta = context.plants[unit.plant].source.meta;
+  const PlantSource* plant = nullptr;
+  if (unit.plant < context.plants.size() && context.plants[unit.plant].source.meta.id == unit.plant_id) {
+    plant = &context.plants[unit.plant];
+    meta = plant->source.meta;
+  }
   PlantUnitOutput out = stopped_plant(meta);
   out.plant.error = message;
-  add_stopped_rows(out, meta, context, failure);
+  add_stopped_rows(out, meta, context, plant, failure);
   return out;
 }
 
@@ -437,6 +472,7 @@ PipelineResult run_pipeline(const Pipeline& p, const Dataset& dataset, const Pip
   result.run.samples = units.size();
   for (const auto* m : context.methods) result.run.methods.push_back(m->id);
   for (auto& out : outputs) {
+    if (out.plant.segmentation) result.run.spurious_leaves[out.plant.group] += out.plant.segmentation->leaves_spurious;
     result.plants.push_back(std::move(out.plant));
     for (auto& s : out.stages) result.stages.push_back(std::move(s));
     for (auto& r : out.rows) result.run.rows.push_back(std::move(r));

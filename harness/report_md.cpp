@@ -106,6 +106,17 @@ std::string failures_section(const RunResult& run, const std::vector<SummaryRow>
     }
     md += "\nEvery failed row, with its message: `results.csv` (status `error`).\n";
   }
+  // Coverage: what the scores rest on, of what there was to find.
+  std::vector<std::string> coverage;
+  for (const auto& s : summary)
+    if (s.n_unmatched > 0 || s.n_spurious > 0)
+      coverage.push_back(fmt::format("`{}` {}: {} of {} true, {} not found, {} spurious", s.method, trait_id(s.trait),
+                                     s.n_matched(), s.n_truth, s.n_unmatched, s.n_spurious));
+  if (!coverage.empty())
+    md += fmt::format("\nCoverage: the leaf traits are scored only on the true leaves the segmentation delivered "
+                      "(matched / true; not found: status `not_found` in `results.csv`; spurious: predicted leaves "
+                      "matching no true leaf, not scored): {}.\n",
+                      fmt::join(coverage, "; "));
   std::vector<std::string> unscored;
   for (const auto& s : summary)
     if (s.n_no_truth > 0) unscored.push_back(fmt::format("`{}` {}: {}", s.method, trait_id(s.trait), s.n_no_truth));
@@ -214,8 +225,13 @@ std::string report_md(const RunResult& run, const std::vector<SummaryRow>& summa
   for (Trait t : traits) {
     const auto u = display_unit(t);
     md += fmt::format("\n## {} ({})\n\n*{}*\n\n", trait_id(t), u.name, trait_info(t).definition);
-    md += "| method | n | failed | bias | MAE | RMSE | MAPE % | R² | R² (y = x) | CCC | LoA | s / sample |\n";
-    md += "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: |\n";
+    const bool covered = std::any_of(summary.begin(), summary.end(), [&](const SummaryRow& s) {
+      return s.trait == t && (s.n_unmatched > 0 || s.n_spurious > 0);
+    });
+    md += fmt::format("| method | n |{} failed | bias | MAE | RMSE | MAPE % | R² | R² (y = x) | CCC | LoA | s / sample |\n",
+                      covered ? " matched / true | spurious |" : "");
+    md += fmt::format("| --- | ---: |{} ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: |\n",
+                      covered ? " ---: | ---: |" : "");
     const auto cell = [&](const SummaryRow& s, std::string_view name) {
       const auto& v = s.agreement.at(name);
       if (!std::isfinite(v.value)) return std::string("–");
@@ -227,7 +243,8 @@ std::string report_md(const RunResult& run, const std::vector<SummaryRow>& summa
     for (const auto& s : summary) {
       if (s.trait != t) continue;
       const auto lo = s.agreement.at("loa_low").value, hi = s.agreement.at("loa_high").value;
-      md += fmt::format("| `{}` | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", s.method, s.agreement.n,
+      md += fmt::format("| `{}` | {} |{} {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", s.method, s.agreement.n,
+                        covered ? fmt::format(" {} / {} | {} |", s.n_matched(), s.n_truth, s.n_spurious) : "",
                         s.n_failed, cell(s, "bias"), cell(s, "mae"), cell(s, "rmse"), cell(s, "mape"),
                         cell(s, "r2"), cell(s, "r2_identity"), cell(s, "ccc"),
                         std::isfinite(lo) ? fmt::format("{} to {}", format_significant(lo * u.per_si, 3),

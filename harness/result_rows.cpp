@@ -13,12 +13,13 @@ const char* failure_name(Failure failure) {
     case Failure::Crashed: return "crashed";
     case Failure::Timeout: return "timeout";
     case Failure::Memory: return "memory";
+    case Failure::NotFound: return "not_found";
   }
   return "error";
 }
 
 std::optional<Failure> find_failure(std::string_view name) {
-  for (Failure f : {Failure::Error, Failure::Crashed, Failure::Timeout, Failure::Memory})
+  for (Failure f : {Failure::Error, Failure::Crashed, Failure::Timeout, Failure::Memory, Failure::NotFound})
     if (name == failure_name(f)) return f;
   return std::nullopt;
 }

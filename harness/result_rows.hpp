@@ -33,8 +33,12 @@ struct Shard {
 // (crashed: a signal, the kernel's OOM killer); it ran past --timeout
 // (timeout); it ran out of memory under --memory-limit, or any allocation
 // failed (memory). harness/executor.hpp says who sets which.
-enum class Failure { Error, Crashed, Timeout, Memory };
-// "error", "crashed", "timeout", "memory".
+// NotFound: a true organ the pipeline's segmentation did not deliver (no
+// predicted leaf matches it, or the pipeline stopped before segmenting); it
+// is coverage, counted as n_unmatched in the summaries, not as a failure of
+// the method.
+enum class Failure { Error, Crashed, Timeout, Memory, NotFound };
+// "error", "crashed", "timeout", "memory", "not_found".
 [[nodiscard]] const char* failure_name(Failure failure);
 // The inverse of failure_name; nullopt for another text.
 [[nodiscard]] std::optional<Failure> find_failure(std::string_view name);
@@ -69,6 +73,10 @@ struct RunResult {
   // Units that did not finish (the run was interrupted: Ctrl-C, SIGTERM);
   // their rows are absent, so the rows are not the whole run's.
   std::size_t units_missing = 0;
+  // Pipelines: predicted leaves that match no true leaf (organ_match.hpp's
+  // spurious), by the plant's group; empty for runs of methods on given
+  // samples. The summaries' n_spurious of leaf traits.
+  std::map<std::string, std::size_t> spurious_leaves;
 };
 
 }  // namespace tb

@@ -38,6 +38,11 @@ std::vector<SummaryRow> summarize(const RunResult& run, const BootstrapOptions& 
     std::tie(s.method, s.trait, s.group) = k;
     std::vector<double> truth, estimate, seconds;
     for (const auto* r : groups[k]) {
+      if (r->truth) ++s.n_truth;
+      if (!r->ok && r->failure == Failure::NotFound) {
+        ++s.n_unmatched;
+        continue;
+      }
       if (!r->ok) {
         ++s.n_failed;
         if (r->failure != Failure::Error) ++s.failed_by_status[failure_name(r->failure)];
@@ -55,6 +60,13 @@ std::vector<SummaryRow> summarize(const RunResult& run, const BootstrapOptions& 
       estimate.push_back(*r->estimate);
     }
     if (!seconds.empty()) s.median_seconds = median(std::move(seconds));
+    if (trait_info(s.trait).level == Level::Leaf) {
+      if (by_group) {
+        if (auto it = run.spurious_leaves.find(s.group); it != run.spurious_leaves.end()) s.n_spurious = it->second;
+      } else {
+        for (const auto& [group, n] : run.spurious_leaves) s.n_spurious += n;
+      }
+    }
     BootstrapOptions b = bootstrap;
     // Each summary row gets its own stream, stable under reordering.
     b.seed = derive_seed(bootstrap.seed, s.method, std::string(trait_id(s.trait)) + "/" + s.group);

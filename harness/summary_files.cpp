@@ -18,14 +18,14 @@ nlohmann::json json_num(double v) { return std::isfinite(v) ? nlohmann::json(v) 
 }  // namespace
 
 std::string summary_csv(const std::vector<SummaryRow>& summary) {
-  std::string out = "method,trait,unit,n,n_failed,n_no_truth,median_seconds";
+  std::string out = "method,trait,unit,n,n_failed,n_no_truth,n_truth,n_matched,n_unmatched,n_spurious,median_seconds";
   for (const auto& m : metric_infos())
     if (m.name != "n") out += fmt::format(",{0},{0}_low,{0}_high", m.name);
   out += '\n';
   for (const auto& s : summary) {
-    out += fmt::format("{},{},{},{},{},{},{}", csv_field(s.method), trait_id(s.trait),
-                       si_unit(trait_info(s.trait).quantity), s.agreement.n, s.n_failed, s.n_no_truth,
-                       format_shortest(s.median_seconds));
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{}", csv_field(s.method), trait_id(s.trait),
+                       si_unit(trait_info(s.trait).quantity), s.agreement.n, s.n_failed, s.n_no_truth, s.n_truth,
+                       s.n_matched(), s.n_unmatched, s.n_spurious, format_shortest(s.median_seconds));
     for (const auto& m : metric_infos()) {
       if (m.name == "n") continue;
       const auto& v = s.agreement.at(m.name);
@@ -52,6 +52,10 @@ std::string summary_json(const RunResult& run, const std::vector<SummaryRow>& su
       o["n_failed"] = s.n_failed;
       if (!s.failed_by_status.empty()) o["failed_by_status"] = s.failed_by_status;
       o["n_no_truth"] = s.n_no_truth;
+      o["n_truth"] = s.n_truth;
+      o["n_matched"] = s.n_matched();
+      o["n_unmatched"] = s.n_unmatched;
+      o["n_spurious"] = s.n_spurious;
       o["median_seconds"] = json_num(s.median_seconds);
       nlohmann::json metrics = nlohmann::json::object();
       for (const auto& m : metric_infos()) {

@@ -11,12 +11,22 @@ namespace tb {
 
 std::string summary_table(const std::vector<SummaryRow>& summary) {
   const std::vector<std::string> metrics{"bias", "mae", "rmse", "mape", "r2", "r2_identity"};
+  // Coverage columns only where a pipeline left true organs unfound or
+  // found spurious ones.
+  const bool covered = std::any_of(summary.begin(), summary.end(),
+                                   [](const SummaryRow& s) { return s.n_unmatched > 0 || s.n_spurious > 0; });
   std::vector<std::vector<std::string>> cells;
-  cells.push_back({"method", "trait", "unit", "n", "failed", "bias", "MAE", "RMSE", "MAPE %", "R²", "R²(y=x)"});
+  cells.push_back({"method", "trait", "unit", "n", "failed"});
+  if (covered) cells.back().insert(cells.back().end(), {"found/true", "spurious"});
+  cells.back().insert(cells.back().end(), {"bias", "MAE", "RMSE", "MAPE %", "R²", "R²(y=x)"});
   for (const auto& s : summary) {
     const auto u = display_unit(s.trait);
     std::vector<std::string> row{s.method, std::string(trait_id(s.trait)), u.name, std::to_string(s.agreement.n),
                                  std::to_string(s.n_failed)};
+    if (covered) {
+      row.push_back(fmt::format("{}/{}", s.n_matched(), s.n_truth));
+      row.push_back(std::to_string(s.n_spurious));
+    }
     for (const auto& name : metrics) row.push_back(display_metric(name, s.agreement.at(name).value, u));
     cells.push_back(std::move(row));
   }

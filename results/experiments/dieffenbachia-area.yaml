@@ -15,6 +15,7 @@ published:
   file: mvs-ornamentals_table1_averages.csv
   metric: laa
   column: published_mean_laa_pct
+  n_from: mvs-ornamentals_table1_laa.csv                 # the paper's n per sample: its measurable leaves (Table I)
   trait: leaf_area
   group: "sample_{sample}"
   per_item: true

@@ -19,6 +19,7 @@ published:
   - file: mvs-ornamentals_table2_averages.csv
     metric: mape
     column: published_mean_error_pct
+    n_from: mvs-ornamentals_table2_lw_error.csv   # the paper's n per sample: its rows of Table II
     group: "sample_{sample}"
     methods: {leaf_length: lw.pca_box, leaf_width: lw.pca_box}
 sweeps:

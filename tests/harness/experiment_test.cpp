@@ -148,6 +148,35 @@ TEST(Experiment, SmallExperimentEndToEnd) {
     EXPECT_TRUE(fs::exists(out / f)) << f;
 }
 
+// Issue 17: both sides' n beside a paper's figure; the paper's n from its
+// `n` column or counted in a per-item table (n_from); a figure of ours on
+// fewer than half the paper's n, or under 5, is not printed beside it.
+TEST(Experiment, PaperFiguresShowBothSidesNAndRefuseTooFewItems) {
+  tb::test::TempDir d;
+  const auto tables = d.folder("tables");
+  std::ofstream(tables / "avg.csv") << "method,g,published_mean_laa_pct\nboundary_polygon,leaf,97.5\n";
+  std::ofstream(tables / "items.csv") << "method,g,item,published_laa_pct\n";
+  for (int i = 1; i <= 6; ++i) std::ofstream(tables / "items.csv", std::ios::app) << "boundary_polygon,leaf," << i << ",97\n";
+  std::ofstream(tables / "items.csv", std::ios::app) << "boundary_polygon,other,1,90\n";  // another group: not counted
+  std::ofstream(tables / "many.csv") << "method,trait,published_r2,n\nboundary_polygon,leaf_length,0.95,12\n";
+  const auto file = write(d, "x.yaml",
+                          "name: tiny\npreset: eggplant-kinect\ncount: 5\nseed: 2\nmethods: lw.boundary_polygon\nbootstrap: 20\n"
+                          "published:\n  - {file: avg.csv, metric: laa, column: published_mean_laa_pct, n_from: items.csv,\n"
+                          "     trait: leaf_area, group: '{g}', method_prefix: 'lw.'}\n"
+                          "  - {file: many.csv, metric: r2, method_prefix: 'lw.'}\n");
+  const std::string md = run_experiment(read_experiment(file), d.path() / "out", with_tables(tables));
+  // 6 of the paper's leaves, 5 of ours: comparable, figures printed.
+  const auto avg = md.find("| `lw.boundary_polygon` | leaf_area | leaf | 97.5 | ");
+  ASSERT_NE(avg, std::string::npos) << md;
+  const std::string avg_line = md.substr(avg, md.find('\n', avg) - avg);
+  EXPECT_EQ(avg_line.find("not comparable"), std::string::npos) << avg_line;
+  EXPECT_NE(avg_line.find("| 6 / 5 |"), std::string::npos) << avg_line;
+  // 12 of the paper's, 5 of ours: under half, not printed.
+  EXPECT_NE(md.find("| `lw.boundary_polygon` | leaf_length | 0.95 | **not comparable** (scored on 5) | | | | | 12 / 5 |"),
+            std::string::npos)
+      << md;
+}
+
 // Per-item tables (corn-tof Tables 1-2): the paper's rows as printed, a
 // missing error computed from truth and estimate, per-method columns, ours
 // beside them in the paper's unit with the error recomputed from our
@@ -314,7 +343,9 @@ TEST(Experiment, PipelineExperimentWithStageSweep) {
   EXPECT_NE(md.find("- pipeline: `eggplant-lw`"), std::string::npos) << md;
   EXPECT_NE(md.find("- setting: `filter.radius_outlier` radius = 0.012"), std::string::npos) << md;
   EXPECT_NE(md.find("| `lw.chord` | leaf_length | 5.0 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| `lw.chord` | leaf_length | 0.4 cm |"), std::string::npos) << md;  // MAE shown in cm
+  // MAE shown in cm; 3 leaves are too few to set beside a paper's figure (issue 17: under 5).
+  EXPECT_NE(md.find("| `lw.chord` | leaf_length | 0.4 cm | **not comparable** (scored on 3) |"), std::string::npos)
+      << md;
   EXPECT_EQ(md.find("leaf_size"), std::string::npos) << md;  // a trait without a method is not shown
   EXPECT_NE(md.find("## Sweep: mape against option `radius` of `smooth.mls`"), std::string::npos) << md;
   EXPECT_EQ(md.find("## Segmentation per plant"), std::string::npos);  // a leaf pipeline segments nothing

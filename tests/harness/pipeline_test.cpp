@@ -14,8 +14,11 @@
 
 #include "core/error.hpp"
 #include "datasets/write.hpp"
+#include "harness/failure_groups.hpp"
 #include "harness/organ_match.hpp"
 #include "harness/pipeline.hpp"
+#include "harness/summary.hpp"
+#include "harness/summary_files.hpp"
 #include "harness/synth.hpp"
 #include "methods/stage.hpp"
 #include "support/errors.hpp"
@@ -336,6 +339,63 @@ TEST(Pipelines, SegmentedLeavesAreMatchedAndMeasuredAgainstTheirRows) {
   EXPECT_TRUE(r2.stages[1].ok) << r2.stages[1].error;
   EXPECT_NE(r2.stages[1].report.notes.back().find("each of"), std::string::npos);
   EXPECT_EQ(r2.plants[0].segmentation->leaves_found, 2u);  // flat leaves stay flat: labels kept, matches kept
+}
+
+// Coverage (issue 17): a true leaf the segmentation never delivered is a
+// not_found row, counted by the summary as n_unmatched (not as a failure);
+// a plant whose pipeline stopped before segmenting has all its leaves so.
+TEST(Pipelines, TrueLeavesNotDeliveredAreCountedAsNotFound) {
+  const auto d = tb::test::process_scratch().folder("pipeline_coverage");
+  fs::copy_file(two_leaf_dataset() / "plant.ply", d / "plant.ply", fs::copy_options::overwrite_existing);
+  // A third true leaf (label 7) that no point carries: nothing can match it.
+  std::ofstream(d / "manifest.csv") << "sample_id,path,level,unit,label,leaf_area\n"
+                                       "p_leaf_1,plant.ply,leaf,m,"
+                                    << L1 << ",0.0024\np_leaf_2,plant.ply,leaf,m," << L2
+                                    << ",0.0015\np_leaf_7,plant.ply,leaf,m,7,0.001\n";
+  Pipeline p;
+  p.name = "test-regions";
+  p.citation = {"mvs-ornamentals", "II-F"};
+  p.summary = "test";
+  p.steps = {{"seg.region_growing", {}, false, false}};
+  p.measures = {{"area.projection_2d", {}}};
+  const auto r = run_pipeline(p, read_dataset(d), PipelineOptions{});
+  ASSERT_TRUE(r.plants[0].ok) << r.plants[0].error;
+  const ResultRow* missing = nullptr;
+  for (const auto& row : r.run.rows)
+    if (row.sample_id == "p_leaf_7") missing = &row;
+  ASSERT_NE(missing, nullptr);
+  EXPECT_FALSE(missing->ok);
+  EXPECT_EQ(missing->failure, Failure::NotFound);
+  EXPECT_STREQ(row_status(*missing), "not_found");
+  EXPECT_NE(missing->error.find("no predicted leaf matches this true leaf"), std::string::npos) << missing->error;
+  ASSERT_TRUE(missing->truth.has_value());
+  const auto summary = summarize(r.run, BootstrapOptions{100, 1});
+  ASSERT_EQ(summary.size(), 1u);
+  EXPECT_EQ(summary[0].agreement.n, 2u);
+  EXPECT_EQ(summary[0].n_failed, 0u);
+  EXPECT_EQ(summary[0].n_truth, 3u);
+  EXPECT_EQ(summary[0].n_unmatched, 1u);
+  EXPECT_EQ(summary[0].n_matched(), 2u);
+  EXPECT_EQ(summary[0].n_spurious, r.plants[0].segmentation->leaves_spurious);
+  EXPECT_NE(summary_csv(summary).find("n_truth,n_matched,n_unmatched,n_spurious"), std::string::npos);
+  EXPECT_TRUE(failure_groups(r.run).empty());  // coverage, not a failure
+
+  // A pipeline that stops at its first stage (plant.ply has no colours):
+  // every true leaf is not found, with the stop in the message.
+  p.steps = {{"filter.hsi_plant", {}, false, false}, {"seg.region_growing", {}, false, false}};
+  const auto stopped = run_pipeline(p, read_dataset(d), PipelineOptions{});
+  ASSERT_FALSE(stopped.plants[0].ok);
+  std::size_t not_found = 0;
+  for (const auto& row : stopped.run.rows) {
+    EXPECT_EQ(row.failure, Failure::NotFound) << row.sample_id;
+    EXPECT_NE(row.error.find("stopped before its leaves"), std::string::npos) << row.error;
+    not_found += !row.ok;
+  }
+  EXPECT_EQ(not_found, 3u);
+  const auto s2 = summarize(stopped.run, BootstrapOptions{100, 1});
+  ASSERT_EQ(s2.size(), 1u);
+  EXPECT_EQ(s2[0].n_truth, 3u);
+  EXPECT_EQ(s2[0].n_matched(), 0u);
 }
 
 // A registration step's input is the raw views: points_in counts them, not
