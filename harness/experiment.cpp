@@ -84,11 +84,16 @@ void add_points(const SweepSpec& sw, double value, const std::vector<SummaryRow>
                 SweepCurves& measured) {
   for (const auto& s : summary) {
     const double m = s.agreement.at(sw.metric).value;
-    csv += fmt::format("{},{},{},{},{}\n", value, s.method, trait_id(s.trait), s.agreement.n, m);
+    const double signed_error = s.agreement.at("mpe").value;
+    csv += fmt::format("{},{},{},{},{},{}\n", value, s.method, trait_id(s.trait), s.agreement.n, m, signed_error);
     auto& curve = measured.curves[{s.method, s.trait}];
     curve.name = s.method;
     curve.x.push_back(value);
     curve.y.push_back(m);
+    auto& sc = measured.signed_curves[{s.method, s.trait}];
+    sc.name = s.method;
+    sc.x.push_back(value);
+    sc.y.push_back(signed_error);
   }
 }
 
@@ -199,7 +204,7 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
     fs::create_directories(dir, ec);
     if (ec) fail_input(fmt::format("experiment: cannot create {}: {}", dir.string(), ec.message()));
     const std::string xname = sw.parameter == "option" ? sw.option : sw.parameter;
-    std::string csv = fmt::format("{},method,trait,n,{}\n", xname, sw.metric);
+    std::string csv = fmt::format("{},method,trait,n,{},mpe\n", xname, sw.metric);
     SweepCurves measured;
     for (double value : sw.values) {
       if (sw.parameter == "option" && !e.pipeline.empty()) {

@@ -495,6 +495,29 @@ std::string sweep_section(const ExperimentSpec& e, const SweepSpec& sw, const Sw
       for (double y : s.y) md += " " + num(y) + " |";
       md += "\n";
     }
+    // The signed error beside it, so that cancellation shows.
+    std::vector<PlotSeries> signed_series;
+    for (const auto& [key, curve] : measured.signed_curves)
+      if (key.second == t) signed_series.push_back(curve);
+    if (signed_series.empty()) continue;
+    PlotSpec ss = spec;
+    ss.title = fmt::format("{}: signed error (mpe) against {}", trait_id(t), xname);
+    ss.y_label = "mpe (%)";
+    const std::string signed_file = fmt::format("sweeps/{}/{}_signed.png", sw.name, trait_id(t));
+    write_file_atomic(out / signed_file, plot_png(ss, signed_series));
+    md += fmt::format("\nSigned error beside it: `mpe` = mean of 100 (estimate − truth) / truth (%). Where {} falls "
+                      "while mpe moves toward 0 from one side, the errors are cancelling (noise pushing a biased "
+                      "method's estimates across the truth), not shrinking.\n\n![{}]({})\n\n| method |",
+                      sw.metric, signed_file, signed_file);
+    for (double v : sw.values) md += fmt::format(" {} = {} |", xname, v);
+    md += "\n| --- |";
+    for (std::size_t i = 0; i < sw.values.size(); ++i) md += " ---: |";
+    md += "\n";
+    for (const auto& s : signed_series) {
+      md += fmt::format("| `{}` |", s.name);
+      for (double y : s.y) md += " " + num(y) + " |";
+      md += "\n";
+    }
   }
   return md;
 }

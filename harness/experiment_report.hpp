@@ -47,6 +47,9 @@ struct Configured {
 // swept at an option, one table row per value (leaves found, registration).
 struct SweepCurves {
   std::map<std::pair<std::string, Trait>, PlotSeries> curves;
+  // The signed relative error (metric mpe) at the same points: beside a
+  // MAPE it shows when errors of both signs cancel (issue 17, point 4).
+  std::map<std::pair<std::string, Trait>, PlotSeries> signed_curves;
   std::string pipeline_rows;
 };
 

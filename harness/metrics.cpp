@@ -17,9 +17,10 @@ namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-// Position of each metric in the arrays below: contract order without n.
+// Position of each metric in the arrays below: contract order without n
+// (mpe, added later, last so that the contract's order holds).
 enum Index : std::size_t {
-  Bias, Mae, Rmse, Mape, Laa, R2, R2Identity, PearsonR, Slope, Intercept, Ccc, LoaLow, LoaHigh,
+  Bias, Mae, Rmse, Mape, Laa, R2, R2Identity, PearsonR, Slope, Intercept, Ccc, LoaLow, LoaHigh, Mpe,
   kCount
 };
 using Values = std::array<double, kCount>;
@@ -46,6 +47,10 @@ constexpr std::array<MetricInfo, kCount + 1> kInfos{{
     {"loa_low", false, "trait", "bias - 1.96 * SD(estimate - truth), sample SD (Bland-Altman)",
      Better::TowardTarget, 0.0},
     {"loa_high", false, "trait", "bias + 1.96 * SD(estimate - truth), sample SD (Bland-Altman)",
+     Better::TowardTarget, 0.0},
+    {"mpe", false, "percent",
+     "100 * mean((estimate - truth) / |truth|), the signed relative error: errors of both signs cancel in it, so it "
+     "shows the bias MAPE hides",
      Better::TowardTarget, 0.0},
 }};
 
@@ -75,7 +80,7 @@ Values compute(std::span<const double> truth, std::span<const double> estimate) 
   if (n == 0) return out;
   const double nd = static_cast<double>(n);
 
-  double sum_t = 0, sum_e = 0, sum_d = 0, sum_abs = 0, sum_sq = 0, sum_rel = 0;
+  double sum_t = 0, sum_e = 0, sum_d = 0, sum_abs = 0, sum_sq = 0, sum_rel = 0, sum_signed = 0;
   bool zero_truth = false;
   for (std::size_t i = 0; i < n; ++i) {
     const double d = estimate[i] - truth[i];
@@ -86,8 +91,10 @@ Values compute(std::span<const double> truth, std::span<const double> estimate) 
     sum_sq += d * d;
     if (truth[i] == 0.0)
       zero_truth = true;
-    else
+    else {
       sum_rel += std::abs(d) / std::abs(truth[i]);
+      sum_signed += d / std::abs(truth[i]);
+    }
   }
   const double mean_t = sum_t / nd, mean_e = sum_e / nd, mean_d = sum_d / nd;
   out[Bias] = mean_d;
@@ -95,6 +102,7 @@ Values compute(std::span<const double> truth, std::span<const double> estimate) 
   out[Rmse] = std::sqrt(sum_sq / nd);
   if (!zero_truth) {
     out[Mape] = 100.0 * sum_rel / nd;
+    out[Mpe] = 100.0 * sum_signed / nd;
     out[Laa] = 100.0 * (1.0 - sum_rel / nd);
   }
   if (n < 2) return out;
@@ -207,6 +215,7 @@ double bias(std::span<const double> t, std::span<const double> e) { return point
 double mae(std::span<const double> t, std::span<const double> e) { return point(Mae, t, e); }
 double rmse(std::span<const double> t, std::span<const double> e) { return point(Rmse, t, e); }
 double mape(std::span<const double> t, std::span<const double> e) { return point(Mape, t, e); }
+double mpe(std::span<const double> t, std::span<const double> e) { return point(Mpe, t, e); }
 double laa(std::span<const double> t, std::span<const double> e) { return point(Laa, t, e); }
 double r2(std::span<const double> t, std::span<const double> e) { return point(R2, t, e); }
 double r2_identity(std::span<const double> t, std::span<const double> e) { return point(R2Identity, t, e); }

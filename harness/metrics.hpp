@@ -88,6 +88,7 @@ struct Agreement {
 [[nodiscard]] double mae(std::span<const double> truth, std::span<const double> estimate);
 [[nodiscard]] double rmse(std::span<const double> truth, std::span<const double> estimate);
 [[nodiscard]] double mape(std::span<const double> truth, std::span<const double> estimate);
+[[nodiscard]] double mpe(std::span<const double> truth, std::span<const double> estimate);
 [[nodiscard]] double laa(std::span<const double> truth, std::span<const double> estimate);
 [[nodiscard]] double r2(std::span<const double> truth, std::span<const double> estimate);
 [[nodiscard]] double r2_identity(std::span<const double> truth, std::span<const double> estimate);

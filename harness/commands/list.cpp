@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "harness/catalogue_docs.hpp"
 #include "harness/commands/commands.hpp"
 #include "harness/metrics.hpp"
@@ -24,7 +25,12 @@ int list_command(const ListArgs& a) {
                  t.negligible, t.negligible_basis);
   } else if (what == "metrics") {
     for (const auto& m : metric_infos())
-      fmt::print("{}\t{}\t{}\n", m.name, m.higher_is_better ? "higher is better" : "lower is better", m.definition);
+      fmt::print("{}\t{}\t{}\n", m.name,
+                 m.better == Better::Higher         ? std::string("higher is better")
+                 : m.better == Better::Lower        ? std::string("lower is better")
+                 : m.better == Better::TowardTarget ? fmt::format("closer to {} is better", format_shortest(m.target))
+                                                    : std::string("a count"),
+                 m.definition);
   } else if (what == "presets") {
     // name, level, sensor, count, one line (synthetic/crops/NAME.yaml).
     for (const auto& p : all_presets())

@@ -288,6 +288,10 @@ TEST(Experiment, OptionSweepGroupsAndFits) {
   ASSERT_EQ(by_trait["leaf_area"].size(), 2u);
   EXPECT_NE(by_trait["leaf_area"][0], by_trait["leaf_area"][1]);
   EXPECT_TRUE(fs::exists(out / "sweeps/strips/leaf_area.png"));
+  // The signed error beside the MAPE (issue 17): a column of sweep.csv, a table and a plot.
+  EXPECT_EQ(sweep.header.back(), "mpe");
+  EXPECT_TRUE(fs::exists(out / "sweeps/strips/leaf_area_signed.png"));
+  EXPECT_NE(md.find("Signed error beside it: `mpe`"), std::string::npos) << md;
   EXPECT_FALSE(fs::exists(out / "sweeps/strips/runs"));  // no new data for an option sweep
   EXPECT_NE(md.find("as in the main run, `lw.boundary_polygon` strip_width = 0.001"), std::string::npos) << md;
 }

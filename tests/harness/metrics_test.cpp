@@ -18,7 +18,7 @@ using Vec = std::vector<double>;
 
 // truth 1..4, errors (0.5, -0.5, 0.5, 0.5). By hand (exact fractions):
 // Sxx = 5, Syy = 27/4, Sxy = 11/2, so r^2 = 121/135, slope = 11/10,
-// intercept = 0, r2_identity = 1 - 1/5, ccc = 11/12; MAPE = 625/24;
+// intercept = 0, r2_identity = 1 - 1/5, ccc = 11/12; MAPE = 625/24, MPE = 325/24;
 // SD of the errors 0.5, so LoA = 0.25 -+ 0.98.
 const Vec kHandTruth{1, 2, 3, 4};
 const Vec kHandEstimate{1.5, 1.5, 3.5, 4.5};
@@ -35,6 +35,8 @@ TEST(Metrics, HandWorkedCase) {
   EXPECT_DOUBLE_EQ(tb::rmse(kHandTruth, kHandEstimate), 0.5);
   EXPECT_NEAR(tb::mape(kHandTruth, kHandEstimate), 625.0 / 24.0, 1e-12);
   EXPECT_NEAR(tb::laa(kHandTruth, kHandEstimate), 100.0 - 625.0 / 24.0, 1e-12);
+  // Signed: 100/4 (1/2 - 1/4 + 1/6 + 1/8) = 325/24; the -1/4 cancels part of the rest.
+  EXPECT_NEAR(tb::mpe(kHandTruth, kHandEstimate), 325.0 / 24.0, 1e-12);
   EXPECT_NEAR(tb::r2(kHandTruth, kHandEstimate), 121.0 / 135.0, 1e-14);
   EXPECT_NEAR(tb::pearson_r(kHandTruth, kHandEstimate), std::sqrt(121.0 / 135.0), 1e-14);
   EXPECT_NEAR(tb::r2_identity(kHandTruth, kHandEstimate), 0.8, 1e-14);
@@ -68,7 +70,7 @@ TEST(Metrics, CornTofStemHeightAgainstPython) {
 TEST(Metrics, InfosInContractOrder) {
   const std::vector<std::string> expected{"n",         "bias",      "mae",       "rmse",     "mape",
                                           "laa",       "r2",        "r2_identity", "pearson_r", "slope",
-                                          "intercept", "ccc",       "loa_low",   "loa_high"};
+                                          "intercept", "ccc",       "loa_low",   "loa_high", "mpe"};
   const auto infos = tb::metric_infos();
   ASSERT_EQ(infos.size(), expected.size());
   for (std::size_t i = 0; i < infos.size(); ++i) {
