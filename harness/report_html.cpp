@@ -207,6 +207,16 @@ void failures(Page& page, const RunResult& run, const std::vector<SummaryRow>& s
     b += "</tbody>\n</table>\n";
   }
 
+  std::vector<std::string> coverage;
+  for (const auto& s : summary)
+    if (s.n_unmatched > 0 || s.n_spurious > 0)
+      coverage.push_back(fmt::format("<code>{}</code> {}: {} of {} true, {} not found, {} spurious", html(s.method),
+                                     trait_id(s.trait), s.n_matched(), s.n_truth, s.n_unmatched, s.n_spurious));
+  if (!coverage.empty())
+    b += fmt::format("<p>Coverage: the leaf traits are scored only on the true leaves the segmentation delivered "
+                     "(matched / true; not found: status <code>not_found</code> in <code>results.csv</code>; "
+                     "spurious: predicted leaves matching no true leaf, not scored): {}.</p>\n",
+                     fmt::join(coverage, "; "));
   std::vector<std::string> unscored;
   for (const auto& s : summary)
     if (s.n_no_truth > 0)
@@ -244,6 +254,9 @@ void summary_table(Page& page, const std::vector<const SummaryRow*>& rows, const
   b += "<div class=\"table-wrap\"><table class=\"summary\">\n<thead><tr><th>method</th><th class=\"n\">n</th>"
        "<th class=\"n\">failed</th>";
   if (no_truth) b += "<th class=\"n\">no truth</th>";
+  const bool covered = std::any_of(rows.begin(), rows.end(),
+                                   [](const SummaryRow* s) { return s->n_unmatched > 0 || s->n_spurious > 0; });
+  if (covered) b += "<th class=\"n\">matched / true</th><th class=\"n\">spurious</th>";
   for (const auto* h : {"bias", "MAE", "RMSE"}) b += fmt::format("<th>{} ({})</th>", h, html(u.name));
   b += "<th>MAPE %</th><th>R²</th><th>R² (y = x)</th><th>CCC</th><th>slope</th>";
   b += fmt::format("<th>intercept ({0})</th><th>LoA ({0})</th><th class=\"n\">s / sample</th></tr></thead>\n<tbody>\n",
@@ -253,6 +266,8 @@ void summary_table(Page& page, const std::vector<const SummaryRow*>& rows, const
     b += fmt::format("<tr><td><code>{}</code></td><td class=\"n\">{}</td><td class=\"n\">{}</td>", html(s->method),
                      s->agreement.n, s->n_failed);
     if (no_truth) b += fmt::format("<td class=\"n\">{}</td>", s->n_no_truth);
+    if (covered)
+      b += fmt::format("<td class=\"n\">{} / {}</td><td class=\"n\">{}</td>", s->n_matched(), s->n_truth, s->n_spurious);
     for (const auto* m : {"bias", "mae", "rmse", "mape", "r2", "r2_identity", "ccc", "slope", "intercept"})
       b += fmt::format("<td>{}</td>", cell(*s, m, u));
     b += fmt::format("<td class=\"loa\">{}</td><td class=\"n\">{}</td></tr>\n",

@@ -101,10 +101,18 @@ bool write_after_interrupt(const RunArgs& a, const RunResult& run, const Journal
   return a.partial;
 }
 
+// Failed rows; a true leaf a pipeline did not find (not_found) is coverage,
+// counted apart.
 std::size_t failed_rows(const RunResult& run) {
   std::size_t failed = 0;
-  for (const auto& r : run.rows) failed += !r.ok;
+  for (const auto& r : run.rows) failed += !r.ok && r.failure != Failure::NotFound;
   return failed;
+}
+
+std::size_t not_found_rows(const RunResult& run) {
+  std::size_t n = 0;
+  for (const auto& r : run.rows) n += !r.ok && r.failure == Failure::NotFound;
+  return n;
 }
 
 // --set ID:key=value targets a stage or a method of the pipeline (the run
@@ -150,9 +158,10 @@ int run_pipeline_command(const RunArgs& a) {
   const auto summary = write_run_outputs(a.out, result.run, ctx);
   std::size_t stopped = 0;
   for (const auto& pl : result.plants) stopped += !pl.ok;
-  fmt::print("pipeline {} on {}: {} {}s ({} stopped by a stage), {} result rows ({} failed), {:.2f} s\n\n", p.name,
-             ds.name, result.plants.size(), level_name(p.level), stopped, result.run.rows.size(),
-             failed_rows(result.run), result.run.wall_seconds);
+  fmt::print("pipeline {} on {}: {} {}s ({} stopped by a stage), {} result rows ({} failed, {} for true leaves not "
+             "found), {:.2f} s\n\n",
+             p.name, ds.name, result.plants.size(), level_name(p.level), stopped, result.run.rows.size(),
+             failed_rows(result.run), not_found_rows(result.run), result.run.wall_seconds);
   fmt::print("{}", summary_table(summary));
   fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md, {0}/run.json, "
              "{0}/segmentation.csv, {0}/matches.csv, {0}/stages.csv\n",
