@@ -93,6 +93,7 @@ job() {  # NAME: writes $work/NAME/run
 status=0
 summary=""
 start=$SECONDS
+updated=""
 for name in $all_jobs; do
   selected "$name" || continue
   if [ "$name" = maize-polycam ] && [ ! -d "$data_root/real/maize-polycam-leafarea" ]; then
@@ -108,12 +109,10 @@ for name in $all_jobs; do
     continue
   fi
   if [ "$update" = 1 ]; then
-    dest=$base/$name
-    mkdir -p "$dest"
-    for f in results.csv run.json summary.csv; do
-      cp "$work/$name/run/$f" "$dest/.$f.new" && mv "$dest/.$f.new" "$dest/$f"
-    done
-    echo "== $name: baseline updated ($dest, $((SECONDS - t0)) s)"
+    # Copied into results/ only after every job ran: a job run after an
+    # earlier job's new baseline landed would record a dirty tree.
+    updated+=" $name"
+    echo "== $name: run for the update ($((SECONDS - t0)) s)"
     summary+="  $name: updated"$'\n'
     continue
   fi
@@ -133,6 +132,14 @@ for name in $all_jobs; do
     [ "$status" = 2 ] || status=$((rc == 1 ? 1 : 2))
   fi
 done
+for name in $updated; do
+  dest=$base/$name
+  mkdir -p "$dest"
+  for f in results.csv run.json summary.csv; do
+    cp "$work/$name/run/$f" "$dest/.$f.new" && mv "$dest/.$f.new" "$dest/$f"
+  done
+done
+[ -z "$updated" ] || echo "baselines updated in $base:$updated"
 echo
 echo "standard suite ($((SECONDS - start)) s):"
 printf '%s' "$summary"
