@@ -33,7 +33,9 @@ shift
 [ -x "$bin" ] || { echo "check_baseline: $bin is not an executable" >&2; exit 2; }
 bin=$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin")
 here=$(cd "$(dirname "$0")/.." && pwd)
-base=$here/results/baselines
+# BASELINE_DIR: where the baselines are read (and written by --update); scripts/reproduce_all.sh
+# writes them elsewhere first so that no run sees a tree already changed by another.
+base=${BASELINE_DIR:-$here/results/baselines}
 update=0; only=""; keep=""; jobs=0
 while [ $# -gt 0 ]; do
   case "$1" in

@@ -4,15 +4,22 @@
 # results/experiments/, the real-data runs (maize-polycam, its segmentation
 # at three DoN thresholds, the sorghum Kinect v2 frames through corn-kinect's
 # pipeline) and the maize sim-to-real check. Each report records the commit
-# it was made from; tests/results/committed_reports_test.sh fails when one
-# names a tree with uncommitted changes, so this script refuses to start on
-# one (commit first, then reproduce, then commit the outputs).
-#   scripts/reproduce_all.sh [TRAITBENCH] [DATA_ROOT]
+# it was made from and whether the tree was clean; tests/results/
+# committed_reports_test.cpp fails on a committed report that names an
+# uncommitted tree. So this script refuses to start on a dirty tree, and
+# every output is written to a staging folder first and copied into results/
+# only when all have run (an output written into results/ would make the
+# tree dirty for the runs after it). Then commit results/.
+#   scripts/reproduce_all.sh [--only NAME[,NAME...]] [TRAITBENCH] [DATA_ROOT]
+# NAME: baselines, an experiment file's name, maize-polycam,
+# maize-polycam-segmentation, sorghum-kinect2, maize-sim-to-real.
 # TRAITBENCH: the binary (default build/harness/traitbench); DATA_ROOT: the
 # folder holding real/ (default $TRAITBENCH_DATA, else ../shared/data).
 # Prints each step's time and the total; the README gives the measured total.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+only=""
+if [ "${1:-}" = --only ]; then only=",${2:?--only needs names},"; shift 2; fi
 tb=$(realpath "${1:-$here/build/harness/traitbench}")
 root=${2:-${TRAITBENCH_DATA:-$here/../shared/data}}
 cd "$here"
@@ -27,41 +34,50 @@ commit=$(git rev-parse --short=12 HEAD)
 echo "reproduce_all: every output from commit $commit"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+stage=$tmp/results  # mirrors results/
+mkdir -p "$stage"
 start=$(date +%s)
-step() {  # step NAME COMMAND...: runs it, prints its time
+wanted() { [ -z "$only" ] || [[ $only == *",$1,"* ]]; }
+step() {  # step NAME COMMAND...: runs it when wanted, prints its time
   local name=$1 t0
   shift
+  wanted "$name" || return 0
   t0=$(date +%s)
   echo "== $name"
   "$@"
   echo "== $name: $(($(date +%s) - t0)) s"
 }
 
-step baselines scripts/check_baseline.sh "$tb" --update
+step baselines env BASELINE_DIR="$stage/baselines" scripts/check_baseline.sh "$tb" --update
 for f in results/experiments/*.yaml; do
   name=$(basename "$f" .yaml)
-  step "$name" "$tb" experiment "$f" --out "results/$name"
+  step "$name" "$tb" experiment "$f" --out "$stage/$name"
 done
 
 scripts/maize_polycam_dataset.sh "$root" "$tmp/maize" >/dev/null
 step maize-polycam "$tb" run --dataset "$tmp/maize" --methods 'area.*,lw.boundary_polygon,perimeter.*' \
-  --out results/maize-polycam --jobs 1 --force
-step maize-polycam-segmentation "$tb" run --pipeline mvs-ornamentals-segmentation --dataset "$tmp/maize" \
-  --out results/maize-polycam-segmentation --bootstrap 200 --set seg.stem_don:threshold=0.09 --force
-for t in 0.03 0.2; do
-  step "maize-polycam-segmentation threshold $t" "$tb" run --pipeline mvs-ornamentals-segmentation \
-    --dataset "$tmp/maize" --out "results/maize-polycam-segmentation/threshold_$t" --bootstrap 0 \
-    --set "seg.stem_don:threshold=$t" --force
-done
+  --out "$stage/maize-polycam" --jobs 1
+segmentation() {
+  "$tb" run --pipeline mvs-ornamentals-segmentation --dataset "$tmp/maize" --out "$stage/maize-polycam-segmentation" \
+    --bootstrap 200 --set seg.stem_don:threshold=0.09
+  for t in 0.03 0.2; do
+    "$tb" run --pipeline mvs-ornamentals-segmentation --dataset "$tmp/maize" \
+      --out "$stage/maize-polycam-segmentation/threshold_$t" --bootstrap 0 --set "seg.stem_don:threshold=$t"
+  done
+}
+step maize-polycam-segmentation segmentation
 
 scripts/sorghum_kinect2_dataset.sh "$root" "$tmp/sorghum" >/dev/null
-step sorghum-kinect2 "$tb" run --pipeline corn-kinect --dataset "$tmp/sorghum" --out results/sorghum-kinect2/pipeline \
-  --bootstrap 0 --force \
+step sorghum-kinect2 "$tb" run --pipeline corn-kinect --dataset "$tmp/sorghum" --out "$stage/sorghum-kinect2/pipeline" \
+  --bootstrap 0 \
   --set filter.box:z_min=0.2 --set filter.box:z_max=0.85 --set filter.box:x_min=-0.35 --set filter.box:x_max=0.35 \
   --set filter.box:y_min=-0.35 --set filter.box:y_max=0.35 \
   --set reg.icp:crop_radius=0.35 --set reg.icp:crop_z_min=0.005 --set reg.icp:crop_z_max=0.85
 
-step maize-sim-to-real scripts/maize_sim_to_real.sh "$tb" "$root"
+step maize-sim-to-real scripts/maize_sim_to_real.sh "$tb" "$root" "$stage/maize-sim-to-real"
 
+# Everything ran from the clean commit: now into results/ (the committed
+# texts beside the outputs, README.md and FINDINGS.md, are not touched).
+cp -r "$stage/." results/
 echo "reproduce_all: done in $(($(date +%s) - start)) s from commit $commit; check the findings texts against the" \
-  "new files, then commit results/"
+  "new files (tests/results/claims_test.cpp), then commit results/"
