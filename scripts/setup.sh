@@ -2,8 +2,10 @@
 # Set up traitbench on a fresh Debian 12 machine: install the Debian packages
 # that are missing (apt-get as root, sudo otherwise), configure and build,
 # then either run the main job on the built-in data (--run) or run the whole
-# test suite (--test). Safe to re-run: installed packages and an existing
-# build are reused (ccache makes rebuilds cheap).
+# test suite (--test). --run builds only the CLI (the target `traitbench`),
+# --test (and no argument) everything: tests, benchmarks. Safe to re-run:
+# installed packages and an existing build are reused (ccache makes rebuilds
+# cheap).
 #
 #   scripts/setup.sh --run    # install, build, run the main job, print its summary
 #   scripts/setup.sh --test   # install, build, run every test
@@ -60,9 +62,13 @@ if [ ${#missing[@]} -gt 0 ]; then
     --no-install-recommends "${missing[@]}"
 fi
 
-echo "setup: configuring and building in $build with $jobs jobs"
+# The main job needs only the CLI; the tests and benchmarks are most of the
+# build (README: both times measured).
+targets=()
+[ "$mode" != --run ] || targets=(--target traitbench)
+echo "setup: configuring and building ${targets[1]:-everything} in $build with $jobs jobs"
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build "$build" -j "$jobs"
+cmake --build "$build" -j "$jobs" "${targets[@]}"
 
 case "$mode" in
   --run)
