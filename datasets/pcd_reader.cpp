@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "core/pcl_console.hpp"
 #include "datasets/reader_support.hpp"
 
 namespace tb::internal {
@@ -328,6 +329,7 @@ void read_compressed(const Source& source, const PcdHeader& header, std::string_
                 std::to_string(expected) + " uncompressed, more than LZF can expand them to");
 
   std::vector<char> raw(static_cast<std::size_t>(expected));
+  use_pcl_console();
   const unsigned got = pcl::lzfDecompress(payload.data(), compressed, raw.data(), uncompressed);
   if (got != uncompressed)
     source.fail("binary_compressed data is corrupt: LZF decoding gave " + std::to_string(got) + " of " +

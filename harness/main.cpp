@@ -19,6 +19,8 @@
 //   traitbench history [--trait T] [--out DIR] [--repository DIR]
 //   traitbench select (--dataset DIR | --crop NAME|FILE [--count N]) --trait T[,T...] [--methods GLOB | --pipeline NAME]
 //                     [--rope X ...] [--out OUT] [--json] [--seed S] [--until-decided MAX] [--cluster file|group|none]
+// run, measure, select, experiment and register take --verbose: PCL's own
+// console output (hidden by default; core/pcl_console.hpp).
 // Exit status: 0 done (a method that declined its data is a result, not a
 // failure of the command); 1 unreadable input or a failed write; 2 usage.
 // This file only declares the commands and their options and dispatches;
@@ -32,6 +34,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/pcl_console.hpp"
 #include "harness/commands/commands.hpp"
 
 using namespace tb;
@@ -50,6 +53,12 @@ void add_execution_options(CLI::App* cmd, ExecutionArgs& e, bool processes) {
   }
   cmd->add_flag("--quiet", e.quiet, "no progress line, even on a terminal");
   cmd->add_flag("--progress", e.progress, "a progress line on stderr even when it is not a terminal");
+}
+
+// --verbose, on the commands that run methods or stages: PCL's own warnings
+// and errors on stderr (core/pcl_console.hpp), hidden by default.
+void add_verbose_flag(CLI::App* cmd, bool& verbose) {
+  cmd->add_flag("--verbose", verbose, "show PCL's own warnings and errors on stderr (hidden by default)");
 }
 
 std::string join_args(int argc, char** argv) {
@@ -93,6 +102,7 @@ int unknown_command(const CLI::App& app, const std::string& word) {
 
 int main(int argc, char** argv) {
   CLI::App app{"traitbench: how well does each 3D phenotyping method measure leaves and plants"};
+  bool verbose = false;  // --verbose of run, measure, select, experiment, register
   app.require_subcommand(1);
   app.set_version_flag("--version", "traitbench 0.1.0");
 
@@ -112,6 +122,7 @@ int main(int argc, char** argv) {
   measure_cmd->add_option("--up", ma.up, "the zenith in file coordinates, \"x y z\" (default \"0 0 1\")");
   measure_cmd->add_option("--seed", ma.seed, "seed for methods that draw random numbers")->default_val("1");
   measure_cmd->add_option("file", ma.file, "point cloud or mesh (.ply .pcd .xyz .txt .csv .obj .off)")->required();
+  add_verbose_flag(measure_cmd, verbose);
 
   auto* run_cmd = app.add_subcommand("run", "run methods over a dataset and score them against truth");
   RunArgs ra;
@@ -132,6 +143,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--force", ra.force, "--out holds another run: remove traitbench's files there and run");
   run_cmd->add_flag("--partial", ra.partial, "when interrupted, still write summaries and report of what finished");
   run_cmd->add_flag("--no-check", ra.no_check, "skip the dataset checks of `traitbench check` (run even on errors)");
+  add_verbose_flag(run_cmd, verbose);
 
   auto* check_cmd = app.add_subcommand("check", "find what would silently give wrong answers in a dataset, before a run");
   CheckArgs cka;
@@ -195,6 +207,7 @@ int main(int argc, char** argv) {
   register_cmd->add_flag("--axis", rego.estimate_axis, "estimate the turntable axis from the views (reg.turntable_axis)");
   register_cmd->add_flag("--icp", rego.icp, "refine the poses by ICP (reg.icp)");
   register_cmd->add_option("--set", rga.sets, "STAGE.KEY=VALUE, e.g. reg.icp.max_correspondence=0.03");
+  add_verbose_flag(register_cmd, verbose);
 
   auto* experiment_cmd = app.add_subcommand("experiment", "run an experiment file: synthesise, run, compare with the paper, sweep");
   ExperimentArgs ea;
@@ -202,6 +215,7 @@ int main(int argc, char** argv) {
   experiment_cmd->add_option("--out", ea.out, "output folder")->required();
   experiment_cmd->add_option("--jobs", ea.jobs, "parallel samples (0: all cores)")->default_val(0)->check(CLI::Range(0, 1024));
   add_execution_options(experiment_cmd, ea.execution, true);
+  add_verbose_flag(experiment_cmd, verbose);
 
   auto* compare_cmd = app.add_subcommand(
       "compare", "judge a run against a baseline run per sample: exit 1 when a method got worse beyond noise");
@@ -254,6 +268,7 @@ int main(int argc, char** argv) {
   select_cmd->add_option("--jobs", sla.jobs, "parallel samples (0: all cores)")->default_val(0)->check(CLI::Range(0, 1024));
   select_cmd->add_option("--bootstrap", sla.bootstrap, "bootstrap resamples of the paired intervals")
       ->default_val(2000)->check(CLI::Range(0, 1000000));
+  add_verbose_flag(select_cmd, verbose);
 
   auto* audit_cmd = app.add_subcommand("audit", "recompute the papers' printed figures from their rows");
   AuditArgs aa;
@@ -273,6 +288,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  // Before any command calls PCL; forked workers inherit it.
+  set_pcl_console_verbose(verbose);
   try {
     const std::string command_line = join_args(argc, argv);
     if (list_cmd->parsed()) return list_command(la);

@@ -17,6 +17,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/pcl_console.hpp"
 #include "methods/common/heron_area.hpp"
 #include "methods/common/pca.hpp"
 #include "methods/common/sampling_spacing.hpp"
@@ -157,6 +158,7 @@ void GptMeshResult::add_details(std::map<std::string, double>& details) const {
 
 GptMeshResult gpt_mesh(const PointCloud& leaf, const GptMeshOptions& o, const std::string& method) {
   GptMeshOptions::table().check(o);
+  use_pcl_console();  // GPT warns "Not enough neighbors are considered" on some clouds
   const PcaFrame frame = pca_frame(leaf.points, method);  // 3 points, not coincident, not collinear
   const Vec3 origin = frame.centroid;
   GptMeshResult result;

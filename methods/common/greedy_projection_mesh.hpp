@@ -40,7 +40,8 @@
 // Preconditions: at least 9 points (the spacing estimate), not all
 // coincident, not collinear. Deterministic (the voxel pass sorts by cube,
 // PCL's GPT, single-threaded normal estimation and MLS are). PCL prints its
-// own warnings ("Not enough neighbors are considered") on some clouds.
+// own warnings ("Not enough neighbors are considered") on some clouds:
+// shown only with --verbose (core/pcl_console.hpp).
 // The only source of the leaf methods that includes PCL.
 #pragma once
 

@@ -20,6 +20,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/pcl_console.hpp"
 #include "core/sample.hpp"
 #include "methods/common/point_index.hpp"
 #include "methods/stage/common/neighbourhood_pca.hpp"
@@ -139,6 +140,7 @@ LeafRegions grow_leaf_regions(std::span<const Vec3> points, const RegionGrowingO
 
 LeafRegions grow_leaf_regions_pcl(std::span<const Vec3> points, const RegionGrowingOptions& o) {
   check_growing(points, o);
+  use_pcl_console();
   Vec3 centre = Vec3::Zero();
   for (const auto& p : points) centre += p;
   centre /= static_cast<double>(points.size());

@@ -27,6 +27,7 @@
 #include <numeric>
 
 #include "core/error.hpp"
+#include "core/pcl_console.hpp"
 #include "core/sample.hpp"
 #include "methods/common/point_index.hpp"
 #include "methods/stage/common/morton_point_index.hpp"
@@ -305,6 +306,7 @@ StemDonResult remove_stems_don(std::span<const Vec3> points, const StemDonOption
 }
 
 StemDonResult remove_stems_don_pcl(std::span<const Vec3> points, const StemDonOptions& options) {
+  use_pcl_console();
   StemDonOptions::table().check(options);
   check_points(points, options);
   StemDonResult r;
