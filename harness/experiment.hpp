@@ -8,6 +8,28 @@
 //   DIR/sweeps/<name>/   sweep.csv and plots; runs/<parameter>_<value>/ the
 //                        dataset and run of each value
 //   DIR/report.md        the experiment's report: paper beside ours, sweep plots
+//   DIR/journal.jsonl    the experiment's journal (harness/journal.hpp's
+//                        format): its fingerprint (experiment_fingerprint:
+//                        name, file hash, seed, commit) and one line per
+//                        finished step (a dataset synthesised)
+// and every run step keeps its own journal beside its outputs
+// (DIR/run/journal.jsonl; sweeps/<name>/runs/<parameter>_<value>/run/
+// journal.jsonl; an option sweep's, which writes no run folder,
+// sweeps/<name>/journals/<option>_<value>.jsonl).
+//
+// Resume (`experiment --resume`): an interrupted experiment goes on where it
+// stopped. A dataset whose synthesis finished is kept; a run step's finished
+// units come from its journal and are not run again (a finished step runs
+// nothing and writes its files again from its journal, the same bytes but
+// for seconds), a step cut short runs only what is missing. The folder rule
+// is `run`'s: DIR holding another experiment's outputs (a different file,
+// seed or commit: DIR/journal.jsonl's fingerprint), or outputs with no
+// journal, is refused (tb::Error, Usage, naming what differs) unless
+// --force, which removes the experiment's entries there (journal.jsonl,
+// report.md, data, run, sweeps) first; the same experiment without --resume
+// starts again from nothing. Ctrl-C (SIGINT, SIGTERM) during a run step
+// throws ExperimentInterrupted after the step's journal is consistent; no
+// report is written from partial data.
 // (reading: harness/experiment_spec.cpp; the report's sections:
 // harness/experiment_report.cpp; the commit it names: harness/provenance.hpp)
 //
@@ -78,7 +100,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -149,6 +173,7 @@ struct ExperimentSpec {
   std::vector<FitsSpec> fits;
   std::vector<RowsSpec> rows;
   std::vector<SweepSpec> sweeps;
+  std::string file_hash;  // FNV-1a 64 of the file's bytes (read_experiment): the fingerprint's
 };
 
 // Throws tb::Error (Input) naming the file, the key and the value.
@@ -160,9 +185,23 @@ struct ExperimentContext {
   int jobs = 0;
   ExecutionPolicy execution;     // every run's units (harness/executor.hpp)
   Progress* progress = nullptr;  // the progress line of synth and each run
+  bool resume = false;           // go on with the interrupted experiment in DIR (see above)
+  bool force = false;            // DIR holds another experiment's outputs: remove them and run
 };
 
-// Runs everything and writes DIR as described above; returns the report text.
+// What makes an experiment this experiment, for DIR/journal.jsonl: its
+// name, the hash of its file's bytes, its seed and the source commit.
+[[nodiscard]] nlohmann::json experiment_fingerprint(const ExperimentSpec& spec);
+
+// A run step stopped by SIGINT or SIGTERM: its journal holds what finished;
+// `experiment --resume` goes on (the command exits 130).
+struct ExperimentInterrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Runs everything and writes DIR as described above; returns the report
+// text. Throws tb::Error (Usage) under the folder rule above, and
+// ExperimentInterrupted.
 std::string run_experiment(const ExperimentSpec& spec, const std::filesystem::path& out,
                            const ExperimentContext& context);
 

@@ -6,12 +6,15 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <fstream>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
 #include "core/yaml.hpp"
 #include "harness/metrics.hpp"
 #include "harness/pipeline.hpp"
+#include "harness/run_provenance.hpp"
 #include "harness/synth.hpp"
 #include "methods/stage.hpp"
 
@@ -267,6 +270,12 @@ ExperimentSpec read_experiment(const fs::path& path) {
     for (const auto& f : fits->one_or_list()) e.fits.push_back(read_fits(f));
   if (const auto sweeps = root.find("sweeps"))
     for (const auto& s : sweeps->items()) e.sweeps.push_back(read_sweep(e, s));
+  // The file as it is, for the experiment's fingerprint (--resume); parse_file
+  // has read it, so it opens.
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  e.file_hash = bytes_hash(bytes.str());
   return e;
 }
 

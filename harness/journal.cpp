@@ -44,8 +44,9 @@ void write_line(std::FILE* f, const fs::path& file, const std::string& line) {
   }
 }
 
-// "seed (journal 1, this run 2); methods" for the fields that differ.
-std::string differences(const json& a, const json& b) {
+}  // namespace
+
+std::string fingerprint_differences(const json& a, const json& b) {
   std::vector<std::string> out;
   for (const auto& [key, value] : a.items()) {
     if (b.contains(key) && b.at(key) == value) continue;
@@ -60,8 +61,6 @@ std::string differences(const json& a, const json& b) {
   for (const auto& d : out) s += (s.empty() ? "" : "; ") + d;
   return s;
 }
-
-}  // namespace
 
 Journal::Journal(Journal&& other) noexcept
     : file_(std::move(other.file_)), f_(other.f_), entries_(std::move(other.entries_)) {
@@ -107,7 +106,7 @@ Journal Journal::resume(const fs::path& file, const json& fingerprint) {
       if (j.at("fingerprint") != fingerprint)
         fail_usage(fmt::format("--resume: {} is the journal of a different run ({} differ); run without --resume "
                                "into another folder, or with --force to start this one again",
-                               file.string(), differences(j.at("fingerprint"), fingerprint)));
+                               file.string(), fingerprint_differences(j.at("fingerprint"), fingerprint)));
     } else {
       if (!j.is_object() || !j.contains("unit") || !j.contains("output"))
         fail_usage(fmt::format("--resume: {}: line {} is not a unit entry", file.string(), line_no));

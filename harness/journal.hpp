@@ -67,6 +67,10 @@ class Journal {
 // its first line is not a journal header.
 [[nodiscard]] std::optional<nlohmann::json> journal_fingerprint(const std::filesystem::path& file);
 
+// "seed (journal 1, this run 2); methods": the fields of two fingerprints
+// that differ, for the messages that refuse another run's journal.
+[[nodiscard]] std::string fingerprint_differences(const nlohmann::json& journal, const nlohmann::json& current);
+
 // The files a run, pipeline or merge writes into its folder (plots/ too).
 [[nodiscard]] bool is_traitbench_output(const std::filesystem::path& relative);
 

@@ -7,13 +7,13 @@
 //   traitbench run --pipeline NAME --dataset DIR [--out OUT] [--jobs N] [--seed S] [--set [ID:]key=value ...]
 //                  [--no-check]
 //   traitbench check --dataset DIR [--extents]   (exit 1 when errors were found, 2 when unreadable)
-//   traitbench merge --out OUT [--dataset DIR] SHARD_OUT...
+//   traitbench merge --out OUT [--dataset DIR] [--force] SHARD_OUT...
 //   traitbench synth (--preset NAME | --crop FILE) [--count N] [--seed S] --out DIR [--sensor kinect_v2|sr4000|mvs|ideal]
 //                    [--write-meshes] [--write-views] [--jobs N] [--plant-cloud scene|organs]
 //   traitbench crop show NAME|FILE
 //   traitbench render --preset NAME [--sample K] [--seed S] [--sensor ...] --out FILE.png
 //   traitbench register --views DIR --out CLOUD.ply [--axis] [--icp] [--picture FILE.png] [--set STAGE.KEY=VALUE ...]
-//   traitbench experiment FILE.yaml --out DIR [--jobs N]
+//   traitbench experiment FILE.yaml --out DIR [--jobs N] [--resume] [--force]
 //   traitbench compare BASELINE CURRENT [--json] [--rope-file FILE] [--runtime] [--runtime-gate R]   (exit 1 when worse)
 //   traitbench audit [DIR] [--json] [--strict]
 //   traitbench history [--trait T] [--out DIR] [--repository DIR]
@@ -156,6 +156,7 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--dataset", mga.dataset, "the dataset the shards ran on (restores groups and order)");
   merge_cmd->add_option("--out", mga.out, "output folder")->default_val("traitbench-out");
   merge_cmd->add_option("--bootstrap", mga.bootstrap, "bootstrap resamples")->default_val(2000)->check(CLI::Range(0, 1000000));
+  merge_cmd->add_flag("--force", mga.force, "--out holds another run's outputs: remove traitbench's files there and merge");
 
   auto* synth_cmd = app.add_subcommand("synth", "write a synthetic dataset with exact truth from a paper's preset or a crop file");
   SynthArgs sa;
@@ -215,6 +216,8 @@ int main(int argc, char** argv) {
   experiment_cmd->add_option("--out", ea.out, "output folder")->required();
   experiment_cmd->add_option("--jobs", ea.jobs, "parallel samples (0: all cores)")->default_val(0)->check(CLI::Range(0, 1024));
   add_execution_options(experiment_cmd, ea.execution, true);
+  experiment_cmd->add_flag("--resume", ea.resume, "go on with the interrupted experiment in --out (its journals)");
+  experiment_cmd->add_flag("--force", ea.force, "--out holds another experiment's outputs: remove them and run");
   add_verbose_flag(experiment_cmd, verbose);
 
   auto* compare_cmd = app.add_subcommand(

@@ -112,6 +112,12 @@ std::string run_truth_hash(const RunResult& run) {
   return f.hex();
 }
 
+std::string bytes_hash(std::string_view bytes) {
+  Fnv f;
+  f.add(bytes);
+  return f.hex();
+}
+
 std::string dataset_hash(const fs::path& root) {
   if (root.empty()) return "";
   Fnv f;

@@ -22,6 +22,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 #include "harness/result_rows.hpp"
 #include "methods/options.hpp"
@@ -39,6 +40,8 @@ struct RunProvenance {
 [[nodiscard]] std::map<std::string, std::string> sample_truth_hashes(const RunResult& run);
 // Over every sample's (id, truth hash), in sample id order.
 [[nodiscard]] std::string run_truth_hash(const RunResult& run);
+// FNV-1a 64 of `bytes`, 16 hex digits (an experiment file's hash).
+[[nodiscard]] std::string bytes_hash(std::string_view bytes);
 // See above; "" for an empty path.
 [[nodiscard]] std::string dataset_hash(const std::filesystem::path& root);
 

@@ -84,6 +84,7 @@ struct MergeArgs {
   std::vector<std::string> shards;
   std::string dataset, out = "traitbench-out";
   int bootstrap = 2000;
+  bool force = false;  // OUT holds another run's outputs: remove traitbench's files there (harness/journal.hpp)
   std::string command_line;
 };
 int merge_command(const MergeArgs& args);
@@ -118,10 +119,13 @@ struct RegisterArgs {
 };
 int register_command(const RegisterArgs& args);
 
-// `experiment FILE.yaml --out DIR [--jobs N]`.
+// `experiment FILE.yaml --out DIR [--jobs N] [--resume] [--force]`: exit
+// 130 when interrupted (--resume goes on).
 struct ExperimentArgs {
   std::string file, out;
   int jobs = 0;
+  bool resume = false;  // go on with the interrupted experiment in DIR (harness/experiment.hpp)
+  bool force = false;   // DIR holds another experiment's outputs: remove them and run
   ExecutionArgs execution;
   std::string command_line;
 };

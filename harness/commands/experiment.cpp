@@ -1,5 +1,6 @@
-// `traitbench experiment FILE.yaml --out DIR`: an experiment file run end
-// to end (harness/experiment.hpp).
+// `traitbench experiment FILE.yaml --out DIR [--resume] [--force]`: an
+// experiment file run end to end (harness/experiment.hpp), or an interrupted
+// one gone on with.
 #include <fmt/format.h>
 
 #include "harness/commands/commands.hpp"
@@ -13,9 +14,16 @@ int experiment_command(const ExperimentArgs& a) {
   ctx.command_line = a.command_line;
   ctx.jobs = a.jobs;
   ctx.execution = execution_policy(a.execution);
+  ctx.resume = a.resume;
+  ctx.force = a.force;
   Progress progress("experiment", progress_mode(a.execution));
   ctx.progress = &progress;
-  (void)run_experiment(read_experiment(a.file), a.out, ctx);
+  try {
+    (void)run_experiment(read_experiment(a.file), a.out, ctx);
+  } catch (const ExperimentInterrupted& e) {
+    fmt::print(stderr, "traitbench: {}\n", e.what());
+    return 130;  // 128 + SIGINT, as `run` and a shell report it
+  }
   fmt::print("wrote {}/report.md\n", a.out);
   return 0;
 }
