@@ -7,13 +7,13 @@
 //   traitbench run --pipeline NAME --dataset DIR [--out OUT] [--jobs N] [--seed S] [--set [ID:]key=value ...]
 //                  [--no-check]
 //   traitbench check --dataset DIR [--extents]   (exit 1 when errors were found, 2 when unreadable)
-//   traitbench merge --out OUT [--dataset DIR] SHARD_OUT...
+//   traitbench merge --out OUT [--dataset DIR] [--force] SHARD_OUT...
 //   traitbench synth (--preset NAME | --crop FILE) [--count N] [--seed S] --out DIR [--sensor kinect_v2|sr4000|mvs|ideal]
 //                    [--write-meshes] [--write-views] [--jobs N] [--plant-cloud scene|organs]
 //   traitbench crop show NAME|FILE
 //   traitbench render --preset NAME [--sample K] [--seed S] [--sensor ...] --out FILE.png
 //   traitbench register --views DIR --out CLOUD.ply [--axis] [--icp] [--picture FILE.png] [--set STAGE.KEY=VALUE ...]
-//   traitbench experiment FILE.yaml --out DIR [--jobs N]
+//   traitbench experiment FILE.yaml --out DIR [--jobs N] [--resume] [--force]
 //   traitbench compare BASELINE CURRENT [--json] [--rope-file FILE] [--runtime] [--runtime-gate R]   (exit 1 when worse)
 //   traitbench audit [DIR] [--json] [--strict]
 //   traitbench history [--trait T] [--out DIR] [--repository DIR]
@@ -21,6 +21,8 @@
 //                     [--rope X ...] [--out OUT] [--json] [--seed S] [--until-decided MAX] [--cluster file|group|none]
 //   traitbench twin --real DIR --crop FILE --trait T[,T...] [--methods GLOB] [--count N] [--rope X ...]
 //                   [--out OUT] [--json] [--seed S] [--cluster file|group|none]
+// run, measure, select, twin, experiment and register take --verbose: PCL's own
+// console output (hidden by default; core/pcl_console.hpp).
 // Exit status: 0 done (a method that declined its data is a result, not a
 // failure of the command); 1 unreadable input or a failed write; 2 usage.
 // This file only declares the commands and their options and dispatches;
@@ -34,6 +36,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/pcl_console.hpp"
 #include "harness/commands/commands.hpp"
 
 using namespace tb;
@@ -52,6 +55,12 @@ void add_execution_options(CLI::App* cmd, ExecutionArgs& e, bool processes) {
   }
   cmd->add_flag("--quiet", e.quiet, "no progress line, even on a terminal");
   cmd->add_flag("--progress", e.progress, "a progress line on stderr even when it is not a terminal");
+}
+
+// --verbose, on the commands that run methods or stages: PCL's own warnings
+// and errors on stderr (core/pcl_console.hpp), hidden by default.
+void add_verbose_flag(CLI::App* cmd, bool& verbose) {
+  cmd->add_flag("--verbose", verbose, "show PCL's own warnings and errors on stderr (hidden by default)");
 }
 
 std::string join_args(int argc, char** argv) {
@@ -95,6 +104,7 @@ int unknown_command(const CLI::App& app, const std::string& word) {
 
 int main(int argc, char** argv) {
   CLI::App app{"traitbench: how well does each 3D phenotyping method measure leaves and plants"};
+  bool verbose = false;  // --verbose of run, measure, select, twin, experiment, register
   app.require_subcommand(1);
   app.set_version_flag("--version", "traitbench 0.1.0");
 
@@ -114,6 +124,7 @@ int main(int argc, char** argv) {
   measure_cmd->add_option("--up", ma.up, "the zenith in file coordinates, \"x y z\" (default \"0 0 1\")");
   measure_cmd->add_option("--seed", ma.seed, "seed for methods that draw random numbers")->default_val("1");
   measure_cmd->add_option("file", ma.file, "point cloud or mesh (.ply .pcd .xyz .txt .csv .obj .off)")->required();
+  add_verbose_flag(measure_cmd, verbose);
 
   auto* run_cmd = app.add_subcommand("run", "run methods over a dataset and score them against truth");
   RunArgs ra;
@@ -134,6 +145,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--force", ra.force, "--out holds another run: remove traitbench's files there and run");
   run_cmd->add_flag("--partial", ra.partial, "when interrupted, still write summaries and report of what finished");
   run_cmd->add_flag("--no-check", ra.no_check, "skip the dataset checks of `traitbench check` (run even on errors)");
+  add_verbose_flag(run_cmd, verbose);
 
   auto* check_cmd = app.add_subcommand("check", "find what would silently give wrong answers in a dataset, before a run");
   CheckArgs cka;
@@ -146,6 +158,7 @@ int main(int argc, char** argv) {
   merge_cmd->add_option("--dataset", mga.dataset, "the dataset the shards ran on (restores groups and order)");
   merge_cmd->add_option("--out", mga.out, "output folder")->default_val("traitbench-out");
   merge_cmd->add_option("--bootstrap", mga.bootstrap, "bootstrap resamples")->default_val(2000)->check(CLI::Range(0, 1000000));
+  merge_cmd->add_flag("--force", mga.force, "--out holds another run's outputs: remove traitbench's files there and merge");
 
   auto* synth_cmd = app.add_subcommand("synth", "write a synthetic dataset with exact truth from a paper's preset or a crop file");
   SynthArgs sa;
@@ -197,6 +210,7 @@ int main(int argc, char** argv) {
   register_cmd->add_flag("--axis", rego.estimate_axis, "estimate the turntable axis from the views (reg.turntable_axis)");
   register_cmd->add_flag("--icp", rego.icp, "refine the poses by ICP (reg.icp)");
   register_cmd->add_option("--set", rga.sets, "STAGE.KEY=VALUE, e.g. reg.icp.max_correspondence=0.03");
+  add_verbose_flag(register_cmd, verbose);
 
   auto* experiment_cmd = app.add_subcommand("experiment", "run an experiment file: synthesise, run, compare with the paper, sweep");
   ExperimentArgs ea;
@@ -204,6 +218,9 @@ int main(int argc, char** argv) {
   experiment_cmd->add_option("--out", ea.out, "output folder")->required();
   experiment_cmd->add_option("--jobs", ea.jobs, "parallel samples (0: all cores)")->default_val(0)->check(CLI::Range(0, 1024));
   add_execution_options(experiment_cmd, ea.execution, true);
+  experiment_cmd->add_flag("--resume", ea.resume, "go on with the interrupted experiment in --out (its journals)");
+  experiment_cmd->add_flag("--force", ea.force, "--out holds another experiment's outputs: remove them and run");
+  add_verbose_flag(experiment_cmd, verbose);
 
   auto* compare_cmd = app.add_subcommand(
       "compare", "judge a run against a baseline run per sample: exit 1 when a method got worse beyond noise");
@@ -256,6 +273,7 @@ int main(int argc, char** argv) {
   select_cmd->add_option("--jobs", sla.jobs, "parallel samples (0: all cores)")->default_val(0)->check(CLI::Range(0, 1024));
   select_cmd->add_option("--bootstrap", sla.bootstrap, "bootstrap resamples of the paired intervals")
       ->default_val(2000)->check(CLI::Range(0, 1000000));
+  add_verbose_flag(select_cmd, verbose);
 
   auto* twin_cmd = app.add_subcommand(
       "twin", "does a crop file's synthetic twin predict the real data's ranking? select on both, Kendall tau, error gaps");
@@ -280,6 +298,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1024));
   twin_cmd->add_option("--bootstrap", ta.select.bootstrap, "bootstrap resamples of the paired intervals")
       ->default_val(2000)->check(CLI::Range(0, 1000000));
+  add_verbose_flag(twin_cmd, verbose);
 
   auto* audit_cmd = app.add_subcommand("audit", "recompute the papers' printed figures from their rows");
   AuditArgs aa;
@@ -299,6 +318,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
+  // Before any command calls PCL; forked workers inherit it.
+  set_pcl_console_verbose(verbose);
   try {
     const std::string command_line = join_args(argc, argv);
     if (list_cmd->parsed()) return list_command(la);
