@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <numeric>
+#include <utility>
 #include <fmt/format.h>
 
 #include "core/error.hpp"
@@ -14,6 +17,61 @@ namespace tb {
 namespace {
 
 constexpr const char* kId = "filter.voxel";
+
+// From a voxel key to its id, ids given in the order keys are first
+// inserted: open addressing with linear probing, kept at most half full.
+// Boost 1.74 (Debian 12) has no flat hash map; std::unordered_map's node per
+// key and pointer chase per lookup cost more than the sort this replaces.
+class VoxelKeyTable {
+ public:
+  // Room for `expected` keys without growing.
+  explicit VoxelKeyTable(std::size_t expected) {
+    rehash(std::max(10, static_cast<int>(std::bit_width(2 * expected - 1))));
+    keys_.reserve(expected);
+  }
+
+  // The key's id, and whether the key is new.
+  std::pair<std::uint32_t, bool> insert(std::uint64_t key) {
+    for (std::size_t s = slot_of(key);; s = (s + 1) & mask_) {
+      Slot& slot = slots_[s];
+      if (slot.key == key) return {slot.id, false};
+      if (slot.key == kEmpty) {
+        const auto id = static_cast<std::uint32_t>(keys_.size());
+        slot = {key, id};
+        keys_.push_back(key);
+        if (2 * keys_.size() > slots_.size()) rehash(bits_ + 1);
+        return {id, true};
+      }
+    }
+  }
+  [[nodiscard]] std::size_t size() const { return keys_.size(); }
+  [[nodiscard]] const std::vector<std::uint64_t>& keys() const { return keys_; }  // by id
+
+ private:
+  // Never a key: keys are below the voxel box's size, < 1.8e19 < 2^64 - 1.
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  struct Slot {
+    std::uint64_t key = kEmpty;
+    std::uint32_t id = 0;
+  };
+  [[nodiscard]] std::size_t slot_of(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> (64 - bits_));  // Fibonacci hashing
+  }
+  void rehash(int bits) {
+    bits_ = bits;
+    slots_.assign(std::size_t{1} << bits, Slot{});
+    mask_ = slots_.size() - 1;
+    for (std::uint32_t id = 0; id < keys_.size(); ++id) {
+      std::size_t s = slot_of(keys_[id]);
+      while (slots_[s].key != kEmpty) s = (s + 1) & mask_;
+      slots_[s] = {keys_[id], id};
+    }
+  }
+  int bits_ = 0;
+  std::size_t mask_ = 0;
+  std::vector<Slot> slots_;
+  std::vector<std::uint64_t> keys_;
+};
 
 }  // namespace
 
@@ -33,12 +91,9 @@ VoxelResult voxel_filter(const PointCloud& cloud, double spacing) {
   const double inv = 1.0 / spacing;  // PCL multiplies by the inverse leaf size
   constexpr double kLimit = 1.0e18;
   // One integer key per point ordered as PCL orders its voxels (z slowest,
-  // then y, then x), relative to the lowest voxel, sorted with the point's
-  // index: a total order, so the result does not depend on the sort. The
-  // lowest and highest voxel come from the bounding box (floor is
-  // monotonic), so each point is floored once. When the voxel box holds
-  // fewer than 2^32 voxels (PCL's own limit is 2^31), key and index pack
-  // into one 64-bit word and the sort compares integers.
+  // then y, then x), relative to the lowest voxel. The lowest and highest
+  // voxel come from the bounding box (floor is monotonic), so each point is
+  // floored once.
   Vec3 bmin = cloud.points[0], bmax = bmin;
   for (const auto& p : cloud.points) bmin = bmin.cwiseMin(p), bmax = bmax.cwiseMax(p);
   const Vec3 vmin = (bmin * inv).array().floor().matrix(), vmax = (bmax * inv).array().floor().matrix();
@@ -52,88 +107,117 @@ VoxelResult voxel_filter(const PointCloud& cloud, double spacing) {
   if (!(span < 1.8e19))
     fail(fmt::format("spacing {} m is too small for the cloud's extent: {:.3g} voxels in its box", spacing, span));
   const auto nx = static_cast<std::uint64_t>(extent[0]), ny = static_cast<std::uint64_t>(extent[1]);
-  const auto key_of = [&](std::size_t i) {
+  const auto key_of = [&](const Vec3& p) {
     // floor by truncation (|x / spacing| < 1e18 here): std::floor is a libm
     // call per coordinate at -O2 without SSE4.1. Clamped: rounding cannot
     // put a point outside the box's voxels, but be sure.
     const auto at = [&](int a) {
-      const double t = cloud.points[i][a] * inv;
+      const double t = p[a] * inv;
       auto f = static_cast<std::int64_t>(t);
       f -= static_cast<double>(f) > t;
       return static_cast<std::uint64_t>(std::clamp<std::int64_t>(f - lo[a], 0, extent[a] - 1));
     };
     return (at(2) * ny + at(1)) * nx + at(0);
   };
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(n);
-  if (span < 4294967296.0) {
-    std::vector<std::uint64_t> packed(n);
-    for (std::size_t i = 0; i < n; ++i) packed[i] = key_of(i) << 32 | static_cast<std::uint64_t>(i);
-    std::sort(packed.begin(), packed.end());
-    for (std::size_t k = 0; k < n; ++k)
-      keys[k] = {packed[k] >> 32, static_cast<std::uint32_t>(packed[k] & 0xffffffffu)};
-  } else {
-    for (std::size_t i = 0; i < n; ++i) keys[i] = {key_of(i), static_cast<std::uint32_t>(i)};
-    std::sort(keys.begin(), keys.end());
-  }
+
+  // One pass in index order: each point's voxel gets a provisional id in
+  // the order voxels are first met, and its sums grow in index order, the
+  // order a sort by (key, index) would visit them, so the centroids are the
+  // same to the last bit. Only the occupied voxels' keys are sorted
+  // afterwards (PCL sorts one entry per point).
+  const bool colors = cloud.has_colors(), normals = cloud.has_normals();
+  // Sized for the voxels the points or the box can hold, at most 2^15: a
+  // larger table, cleared on every call, would cost clouds of few voxels
+  // more than growing costs clouds of many.
+  const std::size_t expected = static_cast<std::size_t>(std::min({static_cast<double>(n), span, 32768.0}));
+  VoxelKeyTable table(expected);
+  struct Voxel {
+    Vec3 sum = Vec3::Zero();
+    std::size_t count = 0;
+  };
+  std::vector<Voxel> acc;  // by id: one cache line holds what each point adds to
+  std::vector<Vec3> normal_sum;
+  std::vector<std::array<std::uint64_t, 3>> color_sum;  // exact: < 2^32 points of at most 255
+  std::vector<std::size_t> first;  // by id: the voxel's first point (normals only)
+  acc.reserve(expected);
   VoxelResult r;
-  r.voxel_of.assign(n, 0);
-  std::vector<std::size_t> starts;
-  for (std::size_t k = 0; k < n; ++k)
-    if (k == 0 || keys[k].first != keys[k - 1].first) starts.push_back(k);
-  starts.push_back(n);
-  const std::size_t voxels = starts.size() - 1;
+  r.voxel_of.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto [id, added] = table.insert(key_of(cloud.points[i]));
+    if (added) {
+      acc.emplace_back();
+      if (normals) normal_sum.push_back(Vec3::Zero()), first.push_back(i);
+      if (colors) color_sum.push_back({0, 0, 0});
+    }
+    r.voxel_of[i] = id;
+    acc[id].sum += cloud.points[i];
+    ++acc[id].count;
+    if (normals) normal_sum[id] += cloud.normals[i];
+    if (colors) {
+      const Rgb& x = cloud.colors[i];
+      color_sum[id][0] += x.r, color_sum[id][1] += x.g, color_sum[id][2] += x.b;
+    }
+  }
+  const std::size_t voxels = table.size();
+  // PCL's order: by key; rank[id] is the voxel's place in the output.
+  std::vector<std::uint32_t> order(voxels), rank(voxels);
+  std::iota(order.begin(), order.end(), 0u);
+  const auto& keys = table.keys();
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+  for (std::size_t v = 0; v < voxels; ++v) rank[order[v]] = static_cast<std::uint32_t>(v);
+  for (auto& v : r.voxel_of) v = rank[v];
+
   PointCloud& out = r.cloud;
   out.points.resize(voxels);
   r.counts.resize(voxels);
-  if (cloud.has_colors()) out.colors.resize(voxels);
-  if (cloud.has_normals()) out.normals.resize(voxels);
-  if (cloud.has_labels()) out.labels.resize(voxels);
-  {
-    std::vector<int> labels;
+  if (colors) out.colors.resize(voxels);
+  if (normals) out.normals.resize(voxels);
+  for (std::size_t v = 0; v < voxels; ++v) {
+    const std::uint32_t id = order[v];
+    const double w = 1.0 / static_cast<double>(acc[id].count);
+    r.counts[v] = acc[id].count;
+    out.points[v] = acc[id].sum * w;
+    if (colors) {
+      // Integer sums are exact, so their double is the double the per-point
+      // sum in double gave.
+      const auto q = [&](std::uint64_t s) {
+        return static_cast<std::uint8_t>(std::clamp(std::lround(static_cast<double>(s) * w), 0L, 255L));
+      };
+      out.colors[v] = {q(color_sum[id][0]), q(color_sum[id][1]), q(color_sum[id][2])};
+    }
+    if (normals) {
+      const Vec3& m = normal_sum[id];
+      const double len = m.norm();
+      out.normals[v] = len > 1e-12 ? Vec3(m / len) : cloud.normals[first[id]];
+    }
+  }
+  if (cloud.has_labels()) {
+    // The points of each voxel together (a counting sort by output voxel),
+    // then the most frequent label of each.
+    std::vector<std::size_t> start(voxels + 1, 0);
+    for (std::size_t v = 0; v < voxels; ++v) start[v + 1] = start[v] + r.counts[v];
+    std::vector<int> grouped(n);
+    {
+      std::vector<std::size_t> next(start.begin(), start.end() - 1);
+      for (std::size_t i = 0; i < n; ++i) grouped[next[r.voxel_of[i]]++] = cloud.labels[i];
+    }
+    out.labels.resize(voxels);
     for (std::size_t v = 0; v < voxels; ++v) {
-      const std::size_t first = starts[v], last = starts[v + 1], count = last - first;
-      const double w = 1.0 / static_cast<double>(count);
-      r.counts[v] = count;
-      Vec3 sum = Vec3::Zero();
-      for (std::size_t k = first; k < last; ++k) {
-        sum += cloud.points[keys[k].second];
-        r.voxel_of[keys[k].second] = v;
+      const auto b = grouped.begin() + static_cast<std::ptrdiff_t>(start[v]);
+      const auto e = grouped.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
+      std::sort(b, e);
+      int best = *b;
+      std::ptrdiff_t best_count = 0;
+      for (auto a = b; a != e;) {
+        const auto z = std::upper_bound(a, e, *a);
+        if (z - a > best_count) best = *a, best_count = z - a;  // strict: ties keep the smaller label
+        a = z;
       }
-      out.points[v] = sum * w;
-      if (cloud.has_colors()) {
-        std::array<double, 3> c{0, 0, 0};
-        for (std::size_t k = first; k < last; ++k) {
-          const Rgb& x = cloud.colors[keys[k].second];
-          c[0] += x.r, c[1] += x.g, c[2] += x.b;
-        }
-        const auto q = [&](double s) { return static_cast<std::uint8_t>(std::clamp(std::lround(s * w), 0L, 255L)); };
-        out.colors[v] = {q(c[0]), q(c[1]), q(c[2])};
-      }
-      if (cloud.has_normals()) {
-        Vec3 m = Vec3::Zero();
-        for (std::size_t k = first; k < last; ++k) m += cloud.normals[keys[k].second];
-        const double len = m.norm();
-        out.normals[v] = len > 1e-12 ? Vec3(m / len) : cloud.normals[keys[first].second];
-      }
-      if (cloud.has_labels()) {
-        labels.clear();
-        for (std::size_t k = first; k < last; ++k) labels.push_back(cloud.labels[keys[k].second]);
-        std::sort(labels.begin(), labels.end());
-        int best = labels[0];
-        std::size_t best_count = 0;
-        for (std::size_t a = 0; a < labels.size();) {
-          std::size_t b = a;
-          while (b < labels.size() && labels[b] == labels[a]) ++b;
-          if (b - a > best_count) best = labels[a], best_count = b - a;  // strict: ties keep the smaller label
-          a = b;
-        }
-        out.labels[v] = best;
-      }
+      out.labels[v] = best;
     }
   }
   return r;
 }
-
 
 Stage filter_voxel_stage() {
   return make_stage<VoxelFilterOptions>(

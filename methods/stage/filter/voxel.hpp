@@ -12,7 +12,8 @@
 //
 // Throws tb::Error naming the value on a spacing out of range or too small
 // for the cloud's extent, an empty cloud or non-finite points.
-// Deterministic. O(n log n) (one sort of the voxel keys).
+// Deterministic. O(n + v log v) for v occupied voxels (one hashed pass over
+// the points, one sort of the occupied voxels' keys).
 #pragma once
 
 #include <cstddef>

@@ -1,13 +1,19 @@
 // filter.voxel (corn-kinect 2.(2)): constructed voxels (centroids, colours,
-// normals, labels), through the catalogue, its errors, and against PCL's
-// VoxelGrid (same count, order and centroids).
+// normals, labels), through the catalogue, its errors, against PCL's
+// VoxelGrid (same count, order and centroids), and against an obvious
+// std::map oracle to the last bit.
 #include <gtest/gtest.h>
 
 #include <pcl/filters/voxel_grid.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <map>
+#include <vector>
 
+#include "core/random.hpp"
 #include "methods/stage/filter/voxel.hpp"
 #include "support/errors.hpp"
 #include "filter_test_clouds.hpp"
@@ -80,5 +86,57 @@ TEST(StageFilters, VoxelMatchesPclVoxelGrid) {
       worst = std::max(worst, (r.cloud.points[v] - out[v].getVector3fMap().cast<double>()).norm());
     EXPECT_LT(worst, 1e-6) << "spacing " << spacing;  // PCL sums in float
     EXPECT_LT(r.cloud.size(), pts.size() / 4);
+  }
+}
+
+TEST(StageFilters, VoxelEqualsAnObviousOracleToTheLastBit) {
+  // The oracle: a std::map from (z, y, x) voxel indices, PCL's order, to the
+  // voxel's points in index order; centroids and attributes summed in that
+  // order, as the filter promises. Spacings from one voxel per point (the
+  // filter's table grows many times) to a few voxels; colours, normals and
+  // labels drawn at random (labels from 4 values: ties and majorities).
+  for (const double spacing : {1e-5, 0.0004, 0.0078, 0.05}) {
+    Rng rng(5);
+    PointCloud c;
+    c.points = noisy_cloud(20000, 500, 9);
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      c.colors.push_back({static_cast<std::uint8_t>(rng.below(256)), static_cast<std::uint8_t>(rng.below(256)),
+                          static_cast<std::uint8_t>(rng.below(256))});
+      c.normals.push_back(Vec3(rng.normal(0, 1), rng.normal(0, 1), rng.normal(0, 1)).normalized());
+      c.labels.push_back(static_cast<int>(rng.below(4)));
+    }
+    std::map<std::array<std::int64_t, 3>, std::vector<std::size_t>> voxels;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      std::array<std::int64_t, 3> key{};
+      for (int a = 0; a < 3; ++a) key[2 - a] = static_cast<std::int64_t>(std::floor(c.points[i][a] * (1.0 / spacing)));
+      voxels[key].push_back(i);
+    }
+    const VoxelResult r = voxel_filter(c, spacing);
+    ASSERT_EQ(r.cloud.size(), voxels.size()) << "spacing " << spacing;
+    std::size_t v = 0, wrong = 0;
+    for (const auto& [key, members] : voxels) {
+      Vec3 sum = Vec3::Zero(), normal = Vec3::Zero();
+      std::array<double, 3> colour{0, 0, 0};
+      std::map<int, std::size_t> votes;
+      for (const std::size_t i : members) {
+        sum += c.points[i], normal += c.normals[i];
+        colour[0] += c.colors[i].r, colour[1] += c.colors[i].g, colour[2] += c.colors[i].b;
+        ++votes[c.labels[i]];
+        wrong += r.voxel_of[i] != v;
+      }
+      const double w = 1.0 / static_cast<double>(members.size());
+      const auto q = [&](double s) { return static_cast<std::uint8_t>(std::lround(s * w)); };
+      const Vec3 n = normal.norm() > 1e-12 ? Vec3(normal / normal.norm()) : c.normals[members[0]];
+      const auto label = std::max_element(votes.begin(), votes.end(), [](const auto& a, const auto& b) {
+                           return a.second < b.second;  // the first maximum: the smaller label
+                         })->first;
+      wrong += r.counts[v] != members.size();
+      wrong += r.cloud.points[v] != Vec3(sum * w);  // exact: the same sums in the same order
+      wrong += r.cloud.normals[v] != n;
+      wrong += !(r.cloud.colors[v] == Rgb{q(colour[0]), q(colour[1]), q(colour[2])});
+      wrong += r.cloud.labels[v] != label;
+      ++v;
+    }
+    EXPECT_EQ(wrong, 0u) << "spacing " << spacing << ", " << voxels.size() << " voxels";
   }
 }
