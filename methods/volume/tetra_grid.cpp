@@ -11,6 +11,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "core/error.hpp"
@@ -63,7 +64,9 @@ class SparseLattice {
     for (auto k = k0; k <= k1; ++k) {
       const std::uint32_t id = block_[row + static_cast<std::size_t>(k >> 3)];
       std::atomic_ref<std::uint64_t> w(words_[(id - 1) * 8 + static_cast<std::size_t>(k & 7)]);
-      w.fetch_or(bit, std::memory_order_relaxed);
+      // Most points lie in many of the overlapping tetrahedra: a plain load
+      // finds them marked and spares the locked read-modify-write.
+      if (!(w.load(std::memory_order_relaxed) & bit)) w.fetch_or(bit, std::memory_order_relaxed);
     }
   }
 
@@ -79,6 +82,25 @@ class SparseLattice {
   std::vector<std::uint64_t> words_;  // 8 per block: word k & 7, bit (i & 7) + 8 (j & 7)
 };
 
+// floor and ceil of |x| < 2^63 by truncation, exactly std::floor's and
+// std::ceil's values: without SSE4.1 (-O2 for x86-64) those are libm calls,
+// and they run per lattice column.
+std::int64_t floor_int(double x) {
+  auto t = static_cast<std::int64_t>(x);
+  return t - (static_cast<double>(t) > x);
+}
+std::int64_t ceil_int(double x) {
+  auto t = static_cast<std::int64_t>(x);
+  return t + (static_cast<double>(t) < x);
+}
+
+// Two doubles side by side (GCC's vector extension: SSE2 on x86-64, NEON on
+// arm64), two lattice columns at a time. Element-wise IEEE arithmetic, so
+// each lane's value is the scalar expression's to the last bit.
+using Lanes = double __attribute__((vector_size(16)));
+using LaneInts = std::int64_t __attribute__((vector_size(16)));     // comparisons: -1 where true
+using LaneInt32s = std::int32_t __attribute__((vector_size(8)));
+
 // Marks the lattice points inside (or on) the tetrahedron p (lattice units):
 // per lattice column (i, j) in its footprint, the z interval cut by its four
 // face planes. A point q is inside when each of the four orientations with
@@ -89,6 +111,14 @@ class SparseLattice {
 // each face on its own, by the side its fourth vertex lies on, flipped
 // faces of slivers at random and turned them into wedges as large as their
 // bounding boxes: a flat tilted leaf came out 0.04 mm thick.)
+//
+// Per column, face k bounds z from above (n_k.z > 0) or below (< 0) at
+// (h_k - n_k.x i - n_k.y j) / n_k.z, or, vertical, excludes the column when
+// that numerator is negative; the interval is the min and max of those
+// bounds (exact, so in any order). Most columns of the bounding box are
+// empty (on the lettuce scan 58 % lie outside the footprint, 81 % hold no
+// lattice point): computed two at a time and without a branch until the
+// column is known to hold points.
 void rasterize(const Vec3 (&p)[4], SparseLattice& g) {
   const Vec3 e1 = p[1] - p[0], e2 = p[2] - p[0], e3 = p[3] - p[0];
   const double orientation = e1.dot(e2.cross(e3));
@@ -97,38 +127,67 @@ void rasterize(const Vec3 (&p)[4], SparseLattice& g) {
   // Gradient of the orientation with q in slot k, and a point of face k.
   const Vec3 grad[4] = {-(p[2] - p[1]).cross(p[3] - p[1]), e2.cross(e3), e3.cross(e1), e1.cross(e2)};
   const Vec3* anchor[4] = {&p[1], &p[0], &p[0], &p[0]};
-  Vec3 n[4];
-  double h[4];
+  struct Face {
+    Vec3 n;    // inside: n . q <= h
+    double h;
+  };
+  Face top[4], bottom[4], side[4];  // n.z > 0, < 0, = 0
+  int tops = 0, bottoms = 0, sides = 0;
   for (int k = 0; k < 4; ++k) {
-    n[k] = -sign * grad[k];  // inside: n . q <= h
-    h[k] = n[k].dot(*anchor[k]) + kFaceSlack * n[k].norm();
+    const Vec3 n = -sign * grad[k];
+    const Face f{n, n.dot(*anchor[k]) + kFaceSlack * n.norm()};
+    if (n.z() > 0) {
+      top[tops++] = f;
+    } else if (n.z() < 0) {
+      bottom[bottoms++] = f;
+    } else {
+      side[sides++] = f;
+    }
   }
   const Vec3 lo = p[0].cwiseMin(p[1]).cwiseMin(p[2]).cwiseMin(p[3]);
   const Vec3 hi = p[0].cwiseMax(p[1]).cwiseMax(p[2]).cwiseMax(p[3]);
-  const auto i0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil(lo.x() - kFaceSlack)));
-  const auto i1 = std::min<std::int64_t>(g.ni() - 1, static_cast<std::int64_t>(std::floor(hi.x() + kFaceSlack)));
-  const auto j0 = std::max<std::int64_t>(0, static_cast<std::int64_t>(std::ceil(lo.y() - kFaceSlack)));
-  const auto j1 = std::min<std::int64_t>(g.nj() - 1, static_cast<std::int64_t>(std::floor(hi.y() + kFaceSlack)));
-  const double zmin = std::max(0.0, std::ceil(lo.z() - kFaceSlack));
-  const double zmax = std::min(static_cast<double>(g.nk() - 1), std::floor(hi.z() + kFaceSlack));
-  for (auto i = i0; i <= i1; ++i)
-    for (auto j = j0; j <= j1; ++j) {
-      double zlo = zmin, zhi = zmax;
-      bool empty = false;
-      for (int k = 0; k < 4 && !empty; ++k) {
-        const double r = h[k] - n[k].x() * static_cast<double>(i) - n[k].y() * static_cast<double>(j);
-        if (n[k].z() > 0) {
-          zhi = std::min(zhi, r / n[k].z());
-        } else if (n[k].z() < 0) {
-          zlo = std::max(zlo, r / n[k].z());
-        } else if (r < 0) {
-          empty = true;
-        }
+  const auto i0 = std::max<std::int64_t>(0, ceil_int(lo.x() - kFaceSlack));
+  const auto i1 = std::min<std::int64_t>(g.ni() - 1, floor_int(hi.x() + kFaceSlack));
+  const auto j0 = std::max<std::int64_t>(0, ceil_int(lo.y() - kFaceSlack));
+  const auto j1 = std::min<std::int64_t>(g.nj() - 1, floor_int(hi.y() + kFaceSlack));
+  const double zmin = std::max(0.0, static_cast<double>(ceil_int(lo.z() - kFaceSlack)));
+  const double zmax = std::min(static_cast<double>(g.nk() - 1), static_cast<double>(floor_int(hi.z() + kFaceSlack)));
+  if (i0 > i1 || j0 > j1 || zmin > zmax) return;  // no column would hold a point
+  // Finite stand-ins for an interval bound of an empty column (the ends
+  // are rounded to integers below): equal to the bound whenever zlo <= zhi.
+  const Lanes below = {zmin - 1, zmin - 1}, above = {zmax + 1, zmax + 1};
+  double a_top[4], a_bottom[4], a_side[4];
+  for (auto i = i0; i <= i1; ++i) {
+    const double x = static_cast<double>(i);
+    for (int k = 0; k < tops; ++k) a_top[k] = top[k].h - top[k].n.x() * x;
+    for (int k = 0; k < bottoms; ++k) a_bottom[k] = bottom[k].h - bottom[k].n.x() * x;
+    for (int k = 0; k < sides; ++k) a_side[k] = side[k].h - side[k].n.x() * x;
+    for (auto j = j0; j <= j1; j += 2) {
+      const Lanes y = {static_cast<double>(j), static_cast<double>(j + 1)};
+      Lanes zhi = {zmax, zmax}, zlo = {zmin, zmin};
+      for (int k = 0; k < tops; ++k) {
+        const Lanes q = (a_top[k] - top[k].n.y() * y) / top[k].n.z();
+        zhi = q < zhi ? q : zhi;
       }
-      if (empty || !(zlo <= zhi)) continue;
-      const auto k0 = static_cast<std::int64_t>(std::ceil(zlo)), k1 = static_cast<std::int64_t>(std::floor(zhi));
-      if (k0 <= k1) g.mark_column(i, j, k0, k1);
+      for (int k = 0; k < bottoms; ++k) {
+        const Lanes q = (a_bottom[k] - bottom[k].n.y() * y) / bottom[k].n.z();
+        zlo = q > zlo ? q : zlo;
+      }
+      LaneInts ok = zlo <= zhi;
+      for (int k = 0; k < sides; ++k) ok &= (a_side[k] - side[k].n.y() * y) >= 0.0;
+      // ceil(zlo) and floor(zhi) by truncation, as ceil_int and floor_int
+      // do, of values clamped to [zmin - 1, zmax + 1] (within int32: the
+      // lattice has at most 2^29 points along an axis).
+      const Lanes l = zlo < above ? zlo : above, u = zhi > below ? zhi : below;
+      const Lanes tl = __builtin_convertvector(__builtin_convertvector(l, LaneInt32s), Lanes);
+      const Lanes tu = __builtin_convertvector(__builtin_convertvector(u, LaneInt32s), Lanes);
+      const Lanes k0 = tl < l ? tl + 1.0 : tl, k1 = tu > u ? tu - 1.0 : tu;
+      ok &= k0 <= k1;
+      if (ok[0]) g.mark_column(i, j, static_cast<std::int64_t>(k0[0]), static_cast<std::int64_t>(k1[0]));
+      if (ok[1] && j + 1 <= j1)
+        g.mark_column(i, j + 1, static_cast<std::int64_t>(k0[1]), static_cast<std::int64_t>(k1[1]));
     }
+  }
 }
 
 }  // namespace
