@@ -6,8 +6,10 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <fmt/format.h>
+#include <memory>
 #include <span>
 
 #include "core/error.hpp"
@@ -126,28 +128,61 @@ MieResult mie_collapse(std::span<const Vec3> points, const MieOptions& o) {
   r.points.assign(points.begin(), points.end());
   std::vector<char> ever(n, 0);
   const double r2 = o.radius * o.radius;
+  // Which points to test in an iteration (input order): all at first; after
+  // that only those a move can have changed: a point that moved, or one
+  // with a point that moved within `radius` of it, before or after the
+  // move. Any other point sees the same neighbours at the same positions
+  // as in the iteration before, when it did not move, so its step is zero
+  // again; testing it is most of an iteration's cost once the first
+  // iteration has collapsed the double layers (on a day-70 lettuce: 43000
+  // points moved, then 615, 41, 38, 30, 36 of 181000). The radius is
+  // widened by 1e-9 of itself: a point near the boundary is tested rather
+  // than skipped.
+  std::vector<char> test(n, 1);
+  std::vector<Vec3> before;
+  const double reach2 = r2 * (1.0 + 2e-9);
+  auto index = std::make_unique<const MortonPointIndex>(r.points, 16);
   for (int it = 0; it < o.iterations; ++it) {
-    const MortonPointIndex index(r.points, 16);
     std::vector<Vec3> step(n, Vec3::Zero());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const tbb::blocked_range<std::size_t>& range) {
       std::vector<Neighbour> nb;
       std::vector<double> t;
       for (std::size_t p = range.begin(); p != range.end(); ++p) {
-        const Vec3& q = index.sorted()[p];
-        index.within(q, r2, nb);
-        step[index.order()[p]] = collapse_step(q, index.sorted(), nb, o, t);
+        if (!test[index->order()[p]]) continue;
+        const Vec3& q = index->sorted()[p];
+        index->within(q, r2, nb);
+        step[index->order()[p]] = collapse_step(q, index->sorted(), nb, o, t);
       }
     });
-    std::size_t moved = 0;
+    std::vector<std::uint32_t> moved_now;
+    before.clear();
     for (std::size_t i = 0; i < n; ++i)
       if (step[i] != Vec3::Zero()) {
+        before.push_back(r.points[i]);
         r.points[i] += step[i];
         ever[i] = 1;
-        ++moved;
+        moved_now.push_back(static_cast<std::uint32_t>(i));
       }
+    const std::size_t moved = moved_now.size();
     if (moved == 0) break;
     r.moved_per_iteration.push_back(moved);
     r.iterations_run = it + 1;
+    if (it + 1 == o.iterations) break;
+    // The points to test next: around each moved point's old and new
+    // position, in the new positions' index.
+    std::fill(test.begin(), test.end(), 0);
+    index = std::make_unique<const MortonPointIndex>(r.points, 16);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, moved, 64), [&](const tbb::blocked_range<std::size_t>& range) {
+      std::vector<Neighbour> nb;
+      for (std::size_t m = range.begin(); m != range.end(); ++m) {
+        const auto mark = [&](std::size_t i) { std::atomic_ref<char>(test[i]).store(1, std::memory_order_relaxed); };
+        mark(moved_now[m]);
+        for (const Vec3& centre : {before[m], r.points[moved_now[m]]}) {
+          index->within(centre, reach2, nb);
+          for (const auto& [pos, d2] : nb) mark(index->order()[pos]);
+        }
+      }
+    });
   }
   for (std::size_t i = 0; i < n; ++i) {
     r.moved_points += ever[i];

@@ -41,8 +41,10 @@
 //
 // Preconditions: finite points. Deterministic whatever the threads (each
 // point from the previous positions, neighbours in the tree's fixed order).
-// Complexity per iteration: one k-d tree (MortonPointIndex) and one radius
-// query per point, O(n k) for k neighbours per ball; an iteration that moves
+// Complexity: one k-d tree (MortonPointIndex) per iteration; the first
+// iteration tests every point (one radius query and O(k) for k neighbours
+// per ball), later ones only the points within radius of a point that moved
+// (the others' step is zero again: mie.cpp); an iteration that moves
 // nothing ends it.
 #pragma once
 

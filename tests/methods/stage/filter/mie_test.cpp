@@ -3,8 +3,9 @@
 // apart (a scattering double layer) become one layer at the middle; a single
 // noisy plane stays nearly as it was; the two layers of a thin bent sheet
 // meet at its mid-surface; two leaves 3 cm apart are not touched; a thin
-// stem is left alone; the same bits with one thread and many; the stage
-// and its errors.
+// stem is left alone; the same bits with one thread and many; the same
+// bits when later iterations test only the points near a move as when
+// every point is tested; the stage and its errors.
 #include <gtest/gtest.h>
 
 #include <tbb/global_control.h>
@@ -160,4 +161,42 @@ TEST(StageMie, StageMovesPointsKeepsAttributesAndRefusesBadOptions) {
   EXPECT_EQ(message_of([&] { (void)mie_collapse(s.cloud.points, o); }),
             "max_separation must lie in (min_separation = 0.001, 1] m, got 0.0005");
   EXPECT_EQ(message_of([&] { (void)mie_collapse({}); }), "filter.mie: the cloud is empty");
+}
+
+TEST(StageMie, TestingOnlyPointsNearAMoveGivesTheBitsOfTestingEveryPoint) {
+  // After the first iteration mie_collapse tests only the points within
+  // radius of a point that moved. The oracle: one iteration per call, every
+  // point tested each time, fed back. A curled double layer whose ends and
+  // curvature keep a few points moving for several iterations, beside a
+  // flat one that collapses at once.
+  const double R = 0.02;
+  Rng rng(11);
+  std::vector<Vec3> pts;
+  for (double rho : {R - 0.003, R + 0.003})
+    for (int i = 0; i < 6000; ++i) {
+      const double th = rng.uniform(0.0, rho > R ? kPi : 0.8 * kPi), z = rng.uniform(0.0, 0.04);
+      const double d = rho + rng.normal(0.0, 0.0005);
+      pts.emplace_back(d * std::cos(th), d * std::sin(th), z);
+    }
+  add_layer(pts, 3000, 0.10, 0.02, 0.0005, rng);
+  for (int i = 0; i < 2000; ++i) pts.emplace_back(rng.uniform(0.0, 0.03), rng.uniform(-0.02, 0.02), 0.105 + rng.normal(0.0, 0.0005));
+  const MieResult all = mie_collapse(pts);
+  std::printf("[ moves per iteration ]");
+  for (const auto m : all.moved_per_iteration) std::printf(" %zu", m);
+  std::printf("\n");
+  ASSERT_GE(all.iterations_run, 2) << "the case must move points after the first iteration";
+  MieOptions one;
+  one.iterations = 1;
+  std::vector<Vec3> oracle = pts;
+  std::vector<std::size_t> moved;
+  for (int it = 0; it < MieOptions{}.iterations; ++it) {
+    MieResult step = mie_collapse(oracle, one);
+    if (step.iterations_run == 0) break;
+    moved.push_back(step.moved_per_iteration[0]);
+    oracle = std::move(step.points);
+  }
+  EXPECT_EQ(all.moved_per_iteration, moved);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) differ += all.points[i] != oracle[i];
+  EXPECT_EQ(differ, 0u);
 }
