@@ -9,7 +9,9 @@
 // MovingLeastSquares (order 2, the same radius, one thread) in place of our
 // smooth.mls, the stage PCL users would take and the slowest.
 // Arguments: the preset's sample index (0 = day 28, the smallest; 6 = day
-// 70, the largest).
+// 70, the largest). Counters: merged points, views, and the wall seconds of
+// each stage and measure of the last iteration (s:<id>): the per-stage
+// table of where the time goes.
 #include <benchmark/benchmark.h>
 
 #include <pcl/point_cloud.h>
@@ -17,7 +19,9 @@
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/mls.h>
 
+#include <chrono>
 #include <map>
+#include <string>
 
 #include "harness/pipeline.hpp"
 #include "methods/method.hpp"
@@ -71,15 +75,21 @@ void run_lettuce(benchmark::State& state, bool with_pcl_mls) {
   const tb::Sample& raw = raw_views(static_cast<int>(state.range(0)));
   const tb::Pipeline& p = tb::find_pipeline("lettuce-kinect");
   std::size_t merged = 0;
+  std::map<std::string, double> seconds;  // per stage or measure, the last iteration's
+  const auto timed = [&](const std::string& id, const auto& work) {
+    const auto start = std::chrono::steady_clock::now();
+    work();
+    seconds[id] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   for (auto _ : state) {
     tb::Sample s = raw;
     for (const auto& step : p.steps) {
       const tb::Stage& stage = tb::builtin_stages().get(step.stage);
       if (with_pcl_mls && stage.id == "smooth.mls") {
-        pcl_mls(s.cloud, 0.01);
+        timed("pcl.mls", [&] { pcl_mls(s.cloud, 0.01); });
         continue;
       }
-      (void)tb::apply_stage(stage, s, tb::StageCall{step.settings, 1});
+      timed(stage.id, [&] { (void)tb::apply_stage(stage, s, tb::StageCall{step.settings, 1}); });
       if (stage.id == "reg.turntable") merged = s.cloud.size();
     }
     for (const auto& m : p.measures) {
@@ -87,10 +97,13 @@ void run_lettuce(benchmark::State& state, bool with_pcl_mls) {
       tb::MethodCall call;
       call.settings = m.settings;
       call.seed = 1;
-      auto r = method.measure(s, call);
-      benchmark::DoNotOptimize(r);
+      timed(m.method, [&] {
+        auto r = method.measure(s, call);
+        benchmark::DoNotOptimize(r);
+      });
     }
   }
+  for (const auto& [id, t] : seconds) state.counters["s:" + id] = t;
   state.counters["merged_points"] = static_cast<double>(merged);
   state.counters["views"] = static_cast<double>(raw.views.size());
 }
