@@ -485,16 +485,22 @@ std::string sweep_section(const ExperimentSpec& e, const SweepSpec& sw, const Sw
     spec.connect = true;
     const std::string file = fmt::format("sweeps/{}/{}.png", sw.name, trait_id(t));
     write_file_atomic(out / file, plot_png(spec, series));
-    md += fmt::format("\n### {} ({} against {})\n\n![{}]({})\n\n| method |", trait_id(t), sw.metric, xname, file, file);
-    for (double v : sw.values) md += fmt::format(" {} = {} |", xname, v);
-    md += "\n| --- |";
-    for (std::size_t i = 0; i < sw.values.size(); ++i) md += " ---: |";
-    md += "\n";
-    for (const auto& s : series) {
-      md += fmt::format("| `{}` |", s.name);
-      for (double y : s.y) md += " " + num(y) + " |";
-      md += "\n";
-    }
+    // One row per method, one column per swept value.
+    const auto curve_table = [&](const std::vector<PlotSeries>& rows) {
+      std::string t = "| method |";
+      for (double v : sw.values) t += fmt::format(" {} = {} |", xname, v);
+      t += "\n| --- |";
+      for (std::size_t i = 0; i < sw.values.size(); ++i) t += " ---: |";
+      t += "\n";
+      for (const auto& s : rows) {
+        t += fmt::format("| `{}` |", s.name);
+        for (double y : s.y) t += " " + num(y) + " |";
+        t += "\n";
+      }
+      return t;
+    };
+    md += fmt::format("\n### {} ({} against {})\n\n![{}]({})\n\n", trait_id(t), sw.metric, xname, file, file);
+    md += curve_table(series);
     // The signed error beside it, so that cancellation shows.
     std::vector<PlotSeries> signed_series;
     for (const auto& [key, curve] : measured.signed_curves)
@@ -507,17 +513,9 @@ std::string sweep_section(const ExperimentSpec& e, const SweepSpec& sw, const Sw
     write_file_atomic(out / signed_file, plot_png(ss, signed_series));
     md += fmt::format("\nSigned error beside it: `mpe` = mean of 100 (estimate − truth) / truth (%). Where {} falls "
                       "while mpe moves toward 0 from one side, the errors are cancelling (noise pushing a biased "
-                      "method's estimates across the truth), not shrinking.\n\n![{}]({})\n\n| method |",
+                      "method's estimates across the truth), not shrinking.\n\n![{}]({})\n\n",
                       sw.metric, signed_file, signed_file);
-    for (double v : sw.values) md += fmt::format(" {} = {} |", xname, v);
-    md += "\n| --- |";
-    for (std::size_t i = 0; i < sw.values.size(); ++i) md += " ---: |";
-    md += "\n";
-    for (const auto& s : signed_series) {
-      md += fmt::format("| `{}` |", s.name);
-      for (double y : s.y) md += " " + num(y) + " |";
-      md += "\n";
-    }
+    md += curve_table(signed_series);
   }
   return md;
 }
