@@ -9,8 +9,8 @@
 //   140 cm²<!-- ref: maize-polycam/summary.csv | method=area.gpt_mesh,trait=leaf_area | mae | x10000 -->
 //
 // CSV: the one row whose cells match every key=value, its column; JSON: a
-// JSON pointer; any other file: the first capture group of the first match
-// of the regular expression. An optional last field `xF` multiplies the
+// JSON pointer; `re:REGEX` (any file, a CSV's details cell too): the first
+// capture group of the first match of the regular expression in the file. An optional last field `xF` multiplies the
 // file's value (unit conversion). Paths are relative to results/. The test
 // reads every reference and fails when a file, row or cell is missing, or
 // when the number as printed differs from the file's value rounded to the
@@ -79,8 +79,9 @@ Lookup lookup(const fs::path& results, const std::string& ref) {
   const fs::path file = results / fields[0];
   if (!fs::exists(file)) return {0.0, "no file " + fields[0]};
   const auto ext = file.extension().string();
+  const bool regex = fields[1].rfind("re:", 0) == 0;  // any file, CSV and JSON included
   try {
-    if (ext == ".csv") {
+    if (ext == ".csv" && !regex) {
       if (fields.size() != 3) return {0.0, "a CSV reference is 'FILE | key=value,... | column'"};
       const tb::CsvTable t = tb::read_csv(file);
       const int col = t.column(fields[2]);
@@ -104,14 +105,14 @@ Lookup lookup(const fs::path& results, const std::string& ref) {
       if (!hit) return {0.0, "no row of " + fields[0] + " matches '" + fields[1] + "'"};
       return {std::stod((*hit)[static_cast<std::size_t>(col)]) * scale, ""};
     }
-    if (ext == ".json") {
+    if (ext == ".json" && !regex) {
       const auto j = nlohmann::json::parse(read_all(file));
       const auto ptr = nlohmann::json::json_pointer(fields[1]);
       if (!j.contains(ptr)) return {0.0, "no " + fields[1] + " in " + fields[0]};
       if (!j.at(ptr).is_number()) return {0.0, fields[1] + " in " + fields[0] + " is not a number"};
       return {j.at(ptr).get<double>() * scale, ""};
     }
-    if (fields[1].rfind("re:", 0) != 0) return {0.0, "a text reference is 'FILE | re:REGEX' with one group"};
+    if (!regex) return {0.0, "a text reference is 'FILE | re:REGEX' with one group"};
     const std::string text = read_all(file);
     std::smatch m;
     if (!std::regex_search(text, m, std::regex(fields[1].substr(3))) || m.size() < 2)
