@@ -40,7 +40,9 @@ std::vector<SummaryRow> summarize(const RunResult& run, const BootstrapOptions& 
     for (const auto* r : groups[k]) {
       if (r->truth) ++s.n_truth;
       if (!r->ok && r->failure == Failure::NotFound) {
-        ++s.n_unmatched;
+        // Coverage is of the true items with truth of the trait: a leaf not
+        // found that has no truth of it (a real set's length) is not counted.
+        if (r->truth) ++s.n_unmatched;
         continue;
       }
       if (!r->ok) {

@@ -25,15 +25,16 @@ struct SummaryRow {
   std::map<std::string, std::size_t> failed_by_status;
   std::size_t n_no_truth = 0;    // succeeded, but no truth to score against
   // Coverage (issue 17), beside n and n_failed: n_truth the true organs or
-  // samples of the trait (rows with truth, whatever their status); of
-  // those, n_unmatched the ones a pipeline never delivered (status
-  // not_found), n_matched = n_truth - n_unmatched the ones it did (scored
+  // samples with truth of the trait (rows with truth, whatever their
+  // status); of those, n_unmatched the ones a pipeline never delivered
+  // (status not_found; a not-found row without truth of the trait is in
+  // neither), n_matched = n_truth - n_unmatched the ones it did (scored
   // as n, or failed); n_spurious the predicted leaves that match no true
   // leaf (pipelines, leaf traits; 0 otherwise).
   std::size_t n_truth = 0;
   std::size_t n_unmatched = 0;
   std::size_t n_spurious = 0;
-  [[nodiscard]] std::size_t n_matched() const { return n_truth - n_unmatched; }
+  [[nodiscard]] std::size_t n_matched() const { return n_truth > n_unmatched ? n_truth - n_unmatched : 0; }
   double median_seconds = 0.0;   // per sample, over all rows that ran
   Agreement agreement;           // over succeeded rows with truth; agreement.n is n
 };

@@ -396,6 +396,16 @@ TEST(Pipelines, TrueLeavesNotDeliveredAreCountedAsNotFound) {
   ASSERT_EQ(s2.size(), 1u);
   EXPECT_EQ(s2[0].n_truth, 3u);
   EXPECT_EQ(s2[0].n_matched(), 0u);
+
+  // A leaf method whose trait no row has truth of (lw.pca_box: no length
+  // truth here): its not-found rows are in no coverage count.
+  p.measures = {{"lw.pca_box", {}}};
+  const auto no_truth = run_pipeline(p, read_dataset(d), PipelineOptions{});
+  for (const auto& s : summarize(no_truth.run, BootstrapOptions{100, 1})) {
+    EXPECT_EQ(s.n_truth, 0u) << trait_id(s.trait);
+    EXPECT_EQ(s.n_unmatched, 0u) << trait_id(s.trait);
+    EXPECT_EQ(s.n_matched(), 0u) << trait_id(s.trait);
+  }
 }
 
 // A registration step's input is the raw views: points_in counts them, not
