@@ -188,6 +188,7 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
     c.run = pr.run;
     c.segmentation_md = internal::segmentation_table(pr);
     c.registration_md = internal::registration_table(pr);
+    c.targets_md = internal::targets_section(e, pr);
   } else {
     auto ro = options_for<RunOptions>(e, ctx);
     ro.settings = settings_of(e);
@@ -320,7 +321,9 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
   Steps steps(out, e, ctx);
   const auto main = synth_and_run(e, out, base, ctx, fmt::format("{}: {}", e.name, e.preset), steps);
 
-  std::string md = fmt::format("# Experiment {}\n\n{}\n\n", e.name, e.description);
+  std::string md = fmt::format("# Experiment {}\n\n{}\n", e.name, e.description);
+  md += main.targets_md;  // at the top: whether the pipeline did what the paper's did
+  md += "\n";
   md += fmt::format("- data: preset `{}` ({}), {} samples, sensor {}, seed {}\n", e.preset, preset.description,
                     main.run.samples, sensor_name(e.sensor.value_or(preset.sensor)), e.seed);
   if (!e.pipeline.empty()) md += fmt::format("- pipeline: `{}` (its stages and their costs: [run/report.md](run/report.md))\n", e.pipeline);

@@ -80,6 +80,13 @@
 //     file: lettuce-kinect_table3_fits.csv  # relation, x, y, model, published_formula,
 //     relation: reference_kinect            # published_r2, published_rmse, rmse_unit, n
 //     map: {kinect_volume: volume.tetra_grid/volume_tissue}   # x -> our method/trait
+//   targets:                     # pipelines: what the paper's pipeline achieved on its own plants,
+//     - what: leaves_found       #   checked on ours and stated at the top of the report (met or not,
+//       sample: 1                #   with the numbers); what: leaves_found (of plant `sample`, 1-based),
+//       min: 20                  #   leaves_found_fraction (all plants' found / true), leaf_precision,
+//       source: "III-C: 21 of 23, within one"   # leaf_recall, stem_precision, stem_recall, point_rms_m
+//                                #   (the last registration step's residual); sample 0 or absent: every
+//                                #   plant must hold it (the fraction: the total); min and / or max
 //   sweeps:
 //     - name: noise
 //       parameter: noise_mm      # noise_mm | density_per_mm2 | keep_fraction | option
@@ -163,6 +170,16 @@ struct FitsSpec {
   std::map<std::string, std::string> map;  // CSV x name -> "method/trait"
 };
 
+// A pipeline target (issue 16): a per-plant segmentation or registration
+// figure with its bound and where the paper gives it.
+struct TargetSpec {
+  std::string what;    // leaves_found | leaves_found_fraction | leaf_precision | leaf_recall | stem_precision |
+                       // stem_recall | point_rms_m
+  int sample = 0;      // 1-based plant in the run's order; 0: every plant (the fraction: the total)
+  std::optional<double> min, max;
+  std::string source;  // the paper's figure the bound derives from
+};
+
 struct ExperimentSpec {
   std::string name, description, preset;
   int count = 0;
@@ -179,6 +196,7 @@ struct ExperimentSpec {
   std::vector<FitsSpec> fits;
   std::vector<RowsSpec> rows;
   std::vector<SweepSpec> sweeps;
+  std::vector<TargetSpec> targets;
   std::string file_hash;  // FNV-1a 64 of the file's bytes (read_experiment): the fingerprint's
 };
 

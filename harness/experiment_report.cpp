@@ -127,6 +127,115 @@ std::string segmentation_table(const PipelineResult& r) {
   return md;
 }
 
+namespace {
+
+// A plant's value of a target's figure; NaN when the plant was not scored
+// (stopped, or no segmentation / registration step).
+double plant_value(const PipelineResult& r, const PlantRecord& p, const std::string& what) {
+  if (what == "point_rms_m") {
+    double v = kNan;  // the plant's last registration step
+    for (const auto& s : r.stages)
+      if (s.plant_id == p.plant_id && s.ok && s.report.values.contains("point_rms")) v = s.report.values.at("point_rms");
+    return v;
+  }
+  if (!p.segmentation) return kNan;
+  const auto& g = *p.segmentation;
+  if (what == "leaves_found") return static_cast<double>(g.leaves_found);
+  if (what == "leaf_precision") return g.leaf_precision;
+  if (what == "leaf_recall") return g.leaf_recall;
+  if (what == "stem_precision") return g.stem_precision;
+  if (what == "stem_recall") return g.stem_recall;
+  throw Error("target: no per-plant figure '" + what + "'");
+}
+
+bool within(double v, const TargetSpec& t) {
+  return std::isfinite(v) && (!t.min || v >= *t.min) && (!t.max || v <= *t.max);
+}
+
+std::string shown(double v, const std::string& what) {
+  if (!std::isfinite(v)) return "not scored";
+  if (what == "leaves_found") return format_fixed(v, 0);
+  if (what == "point_rms_m") return format_fixed(v * 1e3, 1) + " mm";
+  return format_fixed(v, 3);
+}
+
+std::string bound(const TargetSpec& t) {
+  const auto b = [&](double v) { return t.what == "point_rms_m" ? format_fixed(v * 1e3, 1) + " mm" : num(v); };
+  std::string s;
+  if (t.min) s += ">= " + b(*t.min);
+  if (t.max) s += std::string(s.empty() ? "" : ", ") + "<= " + b(*t.max);
+  return s;
+}
+
+}  // namespace
+
+std::string targets_section(const ExperimentSpec& e, const PipelineResult& r) {
+  if (e.targets.empty()) return "";
+  std::string rows;
+  int missed = 0;
+  for (const auto& t : e.targets) {
+    std::string who, ours;
+    bool met = true;
+    if (t.what == "leaves_found_fraction") {
+      std::size_t found = 0, truth = 0;
+      for (const auto& p : r.plants) {
+        if (p.segmentation) found += p.segmentation->leaves_found;
+        truth += p.segmentation ? p.segmentation->leaves_true : 0;
+        met = met && p.segmentation.has_value();  // a stopped plant's leaves are not found
+      }
+      const double f = truth ? static_cast<double>(found) / static_cast<double>(truth) : kNan;
+      met = met && within(f, t);
+      who = "all plants";
+      ours = fmt::format("{} ({} of {})", format_fixed(f, 3), found, truth);
+    } else if (t.sample > 0) {
+      const auto i = static_cast<std::size_t>(t.sample - 1);
+      if (i >= r.plants.size()) {
+        met = false;
+        who = fmt::format("plant {}", t.sample);
+        ours = "no such plant";
+      } else {
+        const auto& p = r.plants[i];
+        const double v = plant_value(r, p, t.what);
+        met = within(v, t);
+        who = p.plant_id;
+        ours = shown(v, t.what);
+        if (t.what == "leaves_found" && p.segmentation) {
+          // How the rest were lost, from the same matching.
+          const auto& g = *p.segmentation;
+          ours += fmt::format(" of {} ({} predicted: {} merging two or more true leaves, {} spurious, {} true leaves split)",
+                              g.leaves_true, g.leaves_predicted, g.leaves_merged, g.leaves_spurious, g.leaves_split);
+        }
+        if (!p.ok) ours += " (stopped: " + p.error + ")";
+      }
+    } else {
+      // Every plant: the range over the plants, and those that miss it.
+      double lo = kNan, hi = kNan;
+      std::vector<std::string> misses;
+      for (const auto& p : r.plants) {
+        const double v = plant_value(r, p, t.what);
+        if (std::isfinite(v)) {
+          lo = std::isfinite(lo) ? std::min(lo, v) : v;
+          hi = std::isfinite(hi) ? std::max(hi, v) : v;
+        }
+        if (!within(v, t)) misses.push_back(fmt::format("{} {}", p.plant_id, shown(v, t.what)));
+      }
+      met = misses.empty() && !r.plants.empty();
+      ours = r.plants.empty() ? "no plants"
+                              : fmt::format("{} to {}", shown(lo, t.what), shown(hi, t.what));
+      if (!misses.empty()) ours += fmt::format("; missed by {} of {}", misses.size(), r.plants.size());
+      who = "every plant";
+    }
+    missed += met ? 0 : 1;
+    rows += fmt::format("| {} | {} | {} | {} | {} | {} |\n", t.what, who, bound(t), ours, met ? "met" : "**not met**",
+                        t.source);
+  }
+  std::string md = fmt::format("\n## Targets: what the paper's pipeline achieved on its plants\n\n**{} of {} targets "
+                               "{}.**\n\n| figure | plants | target | ours | | the paper |\n| --- | --- | --- | --- | --- | --- |\n",
+                               missed == 0 ? e.targets.size() : static_cast<std::size_t>(missed), e.targets.size(),
+                               missed == 0 ? "met" : "not met");
+  return md + rows;
+}
+
 // Rotation and translation RMS / max over the views and the point RMS, with
 // the value before the step where the stage reports one (reg.icp).
 std::string registration_table(const PipelineResult& r) {

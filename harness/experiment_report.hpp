@@ -24,12 +24,17 @@ struct Configured {
   std::vector<SummaryRow> summary;
   std::string segmentation_md;  // pipelines: leaves found per plant
   std::string registration_md;  // pipelines with a reg.* stage: residual per plant
+  std::string targets_md;       // pipelines with targets: met or not, with the numbers
 };
 
 // Per plant: leaves found of leaves true (mvs-ornamentals III-C's count) and
 // the point precision / recall of leaf and stem (III-B); "" when no plant
 // was scored or stopped.
 [[nodiscard]] std::string segmentation_table(const PipelineResult& result);
+// The experiment's targets (ExperimentSpec::targets) checked on the run: a
+// table of figure, bound, ours and met / not met, headed by how many were
+// not met; "" without targets.
+[[nodiscard]] std::string targets_section(const ExperimentSpec& e, const PipelineResult& result);
 // Per plant and registration step: the residual against the true poses; ""
 // without a registration step.
 [[nodiscard]] std::string registration_table(const PipelineResult& result);

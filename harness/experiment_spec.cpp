@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -187,6 +189,28 @@ void check_option_sweep(const ExperimentSpec& e, const SweepSpec& s, const Value
     check_values(m->id, m->options);
 }
 
+TargetSpec read_target(const ExperimentSpec& e, const Value& t) {
+  t.expect_keys({"what", "sample", "min", "max", "source"});
+  if (e.pipeline.empty()) t.fail("targets need a pipeline (they check its segmentation or registration)");
+  TargetSpec s;
+  s.what = t.get<std::string>("what", "");
+  static const std::set<std::string> known = {"leaves_found",  "leaves_found_fraction", "leaf_precision", "leaf_recall",
+                                              "stem_precision", "stem_recall",          "point_rms_m"};
+  if (!known.contains(s.what))
+    t.fail_at("what", fmt::format("'{}' (known: {})", s.what, fmt::join(known, ", ")));
+  s.sample = t.get<int>("sample", 0);
+  if (s.sample < 0 || (e.count > 0 && s.sample > e.count))
+    t.fail_at("sample", fmt::format("{} (expected 0 or a plant 1..{})", s.sample, e.count));
+  if (s.what == "leaves_found" && s.sample == 0) t.fail_at("sample", "leaves_found needs a plant (1-based)");
+  if (s.what == "leaves_found_fraction" && s.sample != 0) t.fail_at("sample", "the fraction is over all plants");
+  if (t.has("min")) s.min = t.get<double>("min", 0.0);
+  if (t.has("max")) s.max = t.get<double>("max", 0.0);
+  if (!s.min && !s.max) t.fail("a target needs min or max");
+  s.source = t.get<std::string>("source", "");
+  if (s.source.empty()) t.fail_at("source", "required: the paper's figure the bound comes from");
+  return s;
+}
+
 SweepSpec read_sweep(const ExperimentSpec& e, const Value& item) {
   item.expect_keys({"name", "parameter", "values", "sensor", "noise_mm", "density_per_mm2", "keep_fraction", "count",
                     "metric", "method", "option", "settings"});
@@ -227,7 +251,7 @@ ExperimentSpec read_experiment(const fs::path& path) {
   const Value root(yaml::parse_file(path, "experiment"));
   root.expect_keys({"name", "description", "preset", "count", "seed", "sensor", "methods", "bootstrap", "published",
                     "fits", "sweeps", "plant_cloud", "settings", "pipeline", "write_views", "pose_rotation_error_deg",
-                    "pose_translation_error", "rows"});
+                    "pose_translation_error", "rows", "targets"});
   ExperimentSpec e;
   e.name = root.get<std::string>("name", "");
   e.preset = root.get<std::string>("preset", "");
@@ -271,6 +295,8 @@ ExperimentSpec read_experiment(const fs::path& path) {
     for (const auto& f : fits->one_or_list()) e.fits.push_back(read_fits(f));
   if (const auto sweeps = root.find("sweeps"))
     for (const auto& s : sweeps->items()) e.sweeps.push_back(read_sweep(e, s));
+  if (const auto targets = root.find("targets"))
+    for (const auto& t : targets->items()) e.targets.push_back(read_target(e, t));
   // The file as it is, for the experiment's fingerprint (--resume); parse_file
   // has read it, so it opens.
   std::ifstream in(path, std::ios::binary);

@@ -12,7 +12,7 @@
 # tree dirty for the runs after it). Then commit results/.
 #   scripts/reproduce_all.sh [--only NAME[,NAME...]] [TRAITBENCH] [DATA_ROOT]
 # NAME: baselines, an experiment file's name, maize-polycam,
-# maize-polycam-segmentation, sorghum-kinect2, maize-sim-to-real.
+# maize-polycam-segmentation, sorghum-kinect2, maize-sim-to-real, mvs-ornamentals-ablation.
 # TRAITBENCH: the binary (default build/harness/traitbench); DATA_ROOT: the
 # folder holding real/ (default $TRAITBENCH_DATA, else ../shared/data).
 # Prints each step's time and the total; the README gives the measured total.
@@ -75,6 +75,8 @@ step sorghum-kinect2 "$tb" run --pipeline corn-kinect --dataset "$tmp/sorghum" -
   --set reg.icp:crop_radius=0.35 --set reg.icp:crop_z_min=0.005 --set reg.icp:crop_z_max=0.85
 
 step maize-sim-to-real scripts/maize_sim_to_real.sh "$tb" "$root" "$stage/maize-sim-to-real"
+
+step mvs-ornamentals-ablation scripts/mvs_ornamentals_ablation.sh "$tb" "$stage/mvs-ornamentals-ablation"
 
 # Everything ran from the clean commit: now into results/ (the committed
 # texts beside the outputs, README.md and FINDINGS.md, are not touched).

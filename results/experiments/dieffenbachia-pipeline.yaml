@@ -22,6 +22,15 @@ published:
     n_from: mvs-ornamentals_table2_lw_error.csv   # the paper's n per sample: its rows of Table II
     group: "sample_{sample}"
     methods: {leaf_length: lw.pca_box, leaf_width: lw.pca_box}
+# mvs-ornamentals III-C: "9 leaves are finally segmented ... from the original
+# 10 leaves" (sample 1), "all eight leaves ... are successfully segmented"
+# (sample 2); the target is the paper's count within one leaf. The DoN radii
+# are the stage's reading (r1 = 2 x the measured spacing, 2.1-2.3 mm here):
+# the paper's printed r1 = 0.001 m holds fewer than 3 points on these scans
+# (the stage stops; results/mvs-ornamentals-ablation/).
+targets:
+  - {what: leaves_found, sample: 1, min: 8, source: "III-C: 9 of 10 segmented (target: within one)"}
+  - {what: leaves_found, sample: 2, min: 7, source: "III-C: 8 of 8 segmented (target: within one)"}
 sweeps:
   - {name: don_threshold, parameter: option, method: seg.stem_don, option: threshold, values: [0.03, 0.06, 0.09, 0.12, 0.18], metric: mape}
 # Tables II and III leaf by leaf: the paper's leaves (this species' rows),

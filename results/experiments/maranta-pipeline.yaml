@@ -13,7 +13,13 @@ count: 2
 seed: 1
 pipeline: mvs-ornamentals
 settings:
-  seg.stem_don: {threshold: 0.03}           # mvs-ornamentals III-B
+  # mvs-ornamentals III-B: threshold 0.03 for this species, and the radii it
+  # printed for Maranta sample 1, r1 = 0.004 m, r2 = 0.008 m (its "average
+  # point distance" 0.002 m doubled): spacing 0.002 gives them. The stage's
+  # own reading (spacing measured on the cloud, 1.2 mm on these scans) makes
+  # r1 2.3 mm, under which the 0.5 mm MVS noise leaves 0 and 1 leaves found
+  # (results/mvs-ornamentals-ablation/: the sweep don_spacing below too).
+  seg.stem_don: {threshold: 0.03, spacing: 0.002}
   area.facet_delaunay: {facet_radius: 0.067} # mvs-ornamentals III-D-3
 published:
   - file: mvs-ornamentals_table2_averages.csv
@@ -22,7 +28,14 @@ published:
     n_from: mvs-ornamentals_table2_lw_error.csv   # the paper's n per sample: its rows of Table II
     group: "sample_{sample}"
     methods: {leaf_length: lw.pca_box, leaf_width: lw.pca_box}
+# mvs-ornamentals III-C: "A total of 21 leaves are successfully segmented ...
+# from a total of 23 leaves" (sample 1), "20 leaves are segmented from a total
+# of 21" (sample 2); the target is the paper's count within one leaf.
+targets:
+  - {what: leaves_found, sample: 1, min: 20, source: "III-C: 21 of 23 segmented (target: within one)"}
+  - {what: leaves_found, sample: 2, min: 19, source: "III-C: 20 of 21 segmented (target: within one)"}
 sweeps:
+  - {name: don_spacing, parameter: option, method: seg.stem_don, option: spacing, values: [0, 0.0015, 0.002, 0.003], metric: mape}
   - {name: don_threshold, parameter: option, method: seg.stem_don, option: threshold, values: [0.03, 0.06, 0.09, 0.12, 0.18], metric: mape}
 # Tables II and III leaf by leaf: the paper's leaves (this species' rows),
 # ours beside them (matched leaves).
