@@ -196,6 +196,7 @@ Configured synth_and_run(const ExperimentSpec& e, const fs::path& dir, SynthOpti
     rc.provenance = {.dataset_root = so.out, .pipeline = "", .settings = ro.settings, .jobs = ctx.jobs};
     Journal journal = steps.run_journal(journal_file, step_fingerprint(ds, e, ids(methods), rc.provenance));
     ro.journal = &journal;
+    rc.without_preprocessing = preprocessing_notes(ids(methods));
     c.run = run_methods(ds, methods, ro);
     Steps::check_finished(c.run, journal);
   }
@@ -338,6 +339,8 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
     md += "- plant rows: the plant's own points only (leaves, petioles, stem; segmentation assumed perfect)\n";
   if (!ctx.command_line.empty()) md += fmt::format("- command: `{}`\n", ctx.command_line);
   md += "- the main run's full report: [run/report.md](run/report.md)\n";
+  if (e.pipeline.empty())
+    for (const auto& l : preprocessing_notes(main.run.methods)) md += fmt::format("- without the paper's pre-processing: {}\n", l);
   md += main.segmentation_md;
   md += main.registration_md;
 

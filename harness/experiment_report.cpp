@@ -8,7 +8,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <limits>
+#include <functional>
 #include <optional>
+#include <regex>
 #include <set>
 
 #include "core/atomic_file.hpp"
@@ -98,6 +100,43 @@ double row_value(const ResultRow& r, const std::string& metric) {
 double per_si_of_fit_unit(const std::string& unit) {
   const UnitInfo* u = find_unit(unit);
   return u && u->length_power > 0 ? 1.0 / u->si_per_unit : kNan;
+}
+
+// A printed model "y = a x + b", "y = a x - b", "y = a x^p", "y = a x^p +- c"
+// (a may be absent: 1)
+// (lettuce-kinect Table 3), as a function; nullopt for another form.
+std::optional<std::function<double(double)>> published_model(const std::string& formula) {
+  static const std::regex re(R"(^\s*y\s*=\s*([-+]?[0-9.]+)?\s*x(?:\^([-+]?[0-9.]+))?\s*(?:([-+])\s*([0-9.]+))?\s*$)");
+  std::smatch m;
+  if (!std::regex_match(formula, m, re)) return std::nullopt;
+  const double a = m[1].matched ? std::stod(m[1].str()) : 1.0;
+  const double p = m[2].matched ? std::stod(m[2].str()) : 1.0;
+  const double c = m[4].matched ? (m[3].str() == "-" ? -1.0 : 1.0) * std::stod(m[4].str()) : 0.0;
+  return [a, p, c](double x) { return a * std::pow(x, p) + c; };
+}
+
+// The published formula applied to our measured x against our reference y,
+// in the paper's units: its RMSE, or a flag when it gives a reference that
+// cannot be (y <= 0 for a height, area or volume: a broken transcription or
+// print, from which nothing is concluded).
+std::string published_at_our_x(const std::string& formula, const std::vector<double>& xs,
+                               const std::vector<double>& ys, const std::string& unit) {
+  const auto f = published_model(formula);
+  if (!f) return "not evaluated (formula not of the form y = a x^p + c)";
+  std::size_t non_positive = 0;
+  double ss = 0.0, lo = kNan, hi = kNan;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const double y = (*f)(xs[i]);
+    if (!(y > 0.0)) ++non_positive;
+    lo = std::isfinite(lo) ? std::min(lo, y) : y;
+    hi = std::isfinite(hi) ? std::max(hi, y) : y;
+    ss += (y - ys[i]) * (y - ys[i]);
+  }
+  if (non_positive > 0)
+    return fmt::format("**flagged**: gives y <= 0 for {} of our {} x (y from {} to {} {}); a reference cannot be: "
+                       "the printed formula is doubtful, nothing is concluded from it",
+                       non_positive, xs.size(), num(lo), num(hi), unit);
+  return fmt::format("RMSE {} {}", num(std::sqrt(ss / static_cast<double>(xs.size()))), unit);
 }
 
 }  // namespace
@@ -202,8 +241,13 @@ std::string targets_section(const ExperimentSpec& e, const PipelineResult& r) {
         if (t.what == "leaves_found" && p.segmentation) {
           // How the rest were lost, from the same matching.
           const auto& g = *p.segmentation;
-          ours += fmt::format(" of {} ({} predicted: {} merging two or more true leaves, {} spurious, {} true leaves split)",
-                              g.leaves_true, g.leaves_predicted, g.leaves_merged, g.leaves_spurious, g.leaves_split);
+          // Predicted leaves neither matched nor spurious have a majority
+          // true leaf they do not match: fragments.
+          const std::size_t fragments = g.leaves_predicted - std::min(g.leaves_predicted, g.leaves_found + g.leaves_spurious);
+          ours += fmt::format(" of {} ({} predicted: {} matched, {} fragments of a true leaf, {} spurious; {} merging two "
+                              "or more true leaves; {} true leaves split)",
+                              g.leaves_true, g.leaves_predicted, g.leaves_found, fragments, g.leaves_spurious,
+                              g.leaves_merged, g.leaves_split);
         }
         if (!p.ok) ours += " (stopped: " + p.error + ")";
       }
@@ -513,10 +557,11 @@ std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Confi
       "\n## Fitted models against the paper ({}, relation `{}`)\n\n"
       "The reference (our truth) fitted as a function of the measurement, reference = f(measured), each model as "
       "the paper fitted it, in the paper's units; R² = 1 - SS_res/SS_tot of the fit (not of estimate against truth). "
-      "Our RMSE is sqrt(SS_res/n).\n\n"
+      "Our RMSE is sqrt(SS_res/n). The last column applies the published formula itself to our measurements "
+      "against our reference: its RMSE, or a flag where it gives a reference that cannot be (y <= 0).\n\n"
       "| x (measured) | y (reference) | model | published formula | published R² | published RMSE | ours: method | "
-      "our formula | our R² | our RMSE | n (paper / ours) |\n"
-      "| --- | --- | --- | --- | ---: | ---: | --- | --- | ---: | ---: | ---: |\n",
+      "our formula | our R² | our RMSE | n (paper / ours) | the published formula at our x |\n"
+      "| --- | --- | --- | --- | ---: | ---: | --- | --- | ---: | ---: | ---: | --- |\n",
       f.file, f.relation);
   for (const auto& row : t.rows) {
     if (!f.relation.empty() && cell(t, row, "relation") != f.relation) continue;
@@ -526,7 +571,7 @@ std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Confi
                                          cell(t, row, "published_r2"), cell(t, row, "published_rmse"), unit);
     const auto it = f.map.find(x);
     if (it == f.map.end()) {
-      md += head + " not mapped | | | | " + cell(t, row, "n") + " / – |\n";
+      md += head + " not mapped | | | | " + cell(t, row, "n") + " / – | |\n";
       continue;
     }
     const auto slash = it->second.find('/');
@@ -537,20 +582,22 @@ std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Confi
     for (const auto& r : main.run.rows)
       if (r.method == method && r.trait == trait && r.ok && r.truth) xs.push_back(*r.estimate * k), ys.push_back(*r.truth * k);
     if (xs.size() < 3 || !std::isfinite(k)) {
-      md += head + fmt::format(" `{}` | {} | | | {} / {} |\n", method, xs.empty() ? "not run" : "too few rows",
+      md += head + fmt::format(" `{}` | {} | | | {} / {} | |\n", method, xs.empty() ? "not run" : "too few rows",
                                cell(t, row, "n"), xs.size());
       continue;
     }
+    const std::string published_here = published_at_our_x(cell(t, row, "published_formula"), xs, ys, unit);
     Fit fit;
     try {
       fit = model == "linear" ? fit_linear(xs, ys) : model == "power" ? fit_power(xs, ys) : fit_power_offset(xs, ys);
     } catch (const Error& err) {
-      md += head + fmt::format(" `{}` | fit failed: {} | | | {} / {} |\n", method, err.what(), cell(t, row, "n"), xs.size());
+      md += head + fmt::format(" `{}` | fit failed: {} | | | {} / {} | {} |\n", method, err.what(), cell(t, row, "n"),
+                               xs.size(), published_here);
       continue;
     }
-    md += head + fmt::format(" `{}` | {}{} | {:.4f} | {} {} | {} / {} |\n", method, fit.formula,
+    md += head + fmt::format(" `{}` | {}{} | {:.4f} | {} {} | {} / {} | {} |\n", method, fit.formula,
                              fit.converged ? "" : " (not converged)", fit.r2, num(fit.rmse), unit, cell(t, row, "n"),
-                             fit.n);
+                             fit.n, published_here);
   }
   return md;
 }

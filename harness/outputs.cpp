@@ -30,7 +30,8 @@ std::vector<SummaryRow> write_run_outputs(const fs::path& out, const RunResult& 
   files.emplace_back("report.html", report_html(run, summary,
                                                 {.title = ctx.title, .command_line = ctx.command_line,
                                                  .seed = run.seed, .bootstrap_resamples = ctx.bootstrap.resamples,
-                                                 .left_out = ctx.left_out}));
+                                                 .left_out = ctx.left_out,
+                                                 .without_preprocessing = ctx.without_preprocessing}));
   files.emplace_back("run.json", run_json(run, ctx.provenance, ctx.command_line, ctx.bootstrap.resamples));
   for (const auto& f : ctx.extra_files) files.push_back(f);
 

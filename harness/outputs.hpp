@@ -35,6 +35,9 @@ struct ReportContext {
   std::vector<std::pair<std::string, std::string>> extra_files;  // relative path, bytes: written with the rest
   RunProvenance provenance;  // for run.json
   std::vector<std::string> left_out;  // methods not run, each "id: why" (reports, near the top)
+  // Methods run without their paper's pre-processing (preprocessing_notes,
+  // harness/pipeline.hpp): reports, near the top.
+  std::vector<std::string> without_preprocessing;
 };
 
 // Writes all outputs into `out` (created if needed) and returns the summary

@@ -81,6 +81,14 @@ struct Pipeline {
 };
 
 [[nodiscard]] const std::vector<Pipeline>& builtin_pipelines();
+
+// Methods run on their own whose paper's pipeline cleans the points first
+// (issue 17, point 3): for each built-in pipeline of a method's own paper
+// (the same Citation::paper) that measures it and runs filter.* or smooth.*
+// stages, one line naming those methods, the stages and the command that
+// applies them. Empty when no method given has such a pipeline. For the
+// reports of runs and experiments without --pipeline.
+[[nodiscard]] std::vector<std::string> preprocessing_notes(const std::vector<std::string>& method_ids);
 // Throws tb::Error (Usage) listing the known names.
 [[nodiscard]] const Pipeline& find_pipeline(const std::string& name);
 

@@ -4,12 +4,15 @@
 // built into the binary (harness/pipeline_file.hpp describes the format).
 // Where a paper's order or a parameter is not printed, a file's `choices`
 // says what we chose.
+#include <algorithm>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "core/error.hpp"
 #include "harness/embedded_files.hpp"
 #include "harness/pipeline.hpp"
 #include "harness/pipeline_file.hpp"
+#include "methods/catalogue.hpp"
 
 namespace tb {
 
@@ -28,6 +31,31 @@ const std::vector<Pipeline>& builtin_pipelines() {
     return v;
   }();
   return pipelines;
+}
+
+std::vector<std::string> preprocessing_notes(const std::vector<std::string>& method_ids) {
+  std::vector<std::string> notes;
+  const MethodCatalogue& methods = builtin_methods();
+  for (const auto& p : builtin_pipelines()) {
+    std::vector<std::string> cleaning;
+    for (const auto& s : p.steps)
+      if (s.stage.starts_with("filter.") || s.stage.starts_with("smooth.")) cleaning.push_back(s.stage);
+    if (cleaning.empty()) continue;
+    std::vector<std::string> ran;
+    for (const auto& id : method_ids) {
+      const Method* m = methods.find(id);
+      if (!m || m->citation.paper != p.citation.paper) continue;
+      if (std::any_of(p.measures.begin(), p.measures.end(), [&](const PipelineMeasure& pm) { return pm.method == id; }))
+        ran.push_back(id);
+    }
+    if (ran.empty()) continue;
+    notes.push_back(fmt::format("`{}` measured the points as the dataset gives them; {} pipeline `{}` ({}) first "
+                                "applies {} (`traitbench run --pipeline {}` runs {} so)",
+                                fmt::join(ran, "`, `"), ran.size() == 1 ? "its paper's" : "their paper's", p.name,
+                                p.citation.text(), fmt::join(cleaning, ", "), p.name,
+                                ran.size() == 1 ? "it" : "them"));
+  }
+  return notes;
 }
 
 }  // namespace tb

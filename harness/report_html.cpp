@@ -57,6 +57,23 @@ std::string valid_utf8(std::string_view s) {
   return out;
 }
 
+// `x` spans (as the markdown report writes them) as <code>x</code>; the text
+// is escaped already.
+std::string code_spans(const std::string& escaped) {
+  std::string out;
+  bool open = false;
+  for (const char c : escaped) {
+    if (c == '`') {
+      out += open ? "</code>" : "<code>";
+      open = !open;
+    } else {
+      out += c;
+    }
+  }
+  if (open) out += "</code>";
+  return out;
+}
+
 std::string html(std::string_view s) {
   std::string out;
   for (char c : valid_utf8(s)) switch (c) {
@@ -233,6 +250,8 @@ void failures(Page& page, const RunResult& run, const std::vector<SummaryRow>& s
     for (const auto& l : ctx.left_out) b += fmt::format("<li>{}</li>\n", html(l));
     b += "</ul>\n";
   }
+  for (const auto& l : ctx.without_preprocessing)
+    b += fmt::format("<p class=\"caveat\">Without the paper's pre-processing: {}.</p>\n", code_spans(html(l)));
   b += "</section>\n";
 }
 

@@ -79,6 +79,7 @@ struct ReportHtmlContext {
   std::vector<SweepSeries> sweeps = {};           // shown in their trait's section, in this order
   std::vector<BenchmarkTiming> timings = {};      // the runtime-scaling chart; none: no chart
   std::vector<std::string> left_out = {};         // methods not run, each "id: why"
+  std::vector<std::string> without_preprocessing = {};  // methods run without their paper's pre-processing
 };
 
 // The whole page, UTF-8 (invalid bytes in users' strings become U+FFFD).

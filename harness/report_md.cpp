@@ -126,6 +126,7 @@ std::string failures_section(const RunResult& run, const std::vector<SummaryRow>
   if (!idle.empty())
     md += fmt::format("\nMethods with no rows (no sample of their level in the dataset): `{}`.\n", fmt::join(idle, "`, `"));
   for (const auto& l : ctx.left_out) md += fmt::format("\nLeft out of this run: {}\n", l);
+  for (const auto& l : ctx.without_preprocessing) md += fmt::format("\nWithout the paper's pre-processing: {}.\n", l);
   return md;
 }
 

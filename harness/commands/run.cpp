@@ -238,12 +238,14 @@ int run_command(const RunArgs& a) {
   ReportContext ctx = report_context(fmt::format("traitbench run: {}", ds.name), a, opts.seed);
   ctx.provenance = provenance;
   ctx.left_out = left_out;
+  ctx.without_preprocessing = preprocessing_notes(planned.methods);
   const auto summary = write_run_outputs(a.out, result, ctx);
   fmt::print("{}: {} samples x {} methods, {} result rows ({} failed), {:.2f} s\n\n", ds.name, result.samples,
              result.methods.size(), result.rows.size(), failed_rows(result), result.wall_seconds);
   fmt::print("{}", summary_table(summary));
   if (const auto f = failure_summary(result); !f.empty()) fmt::print("\n{}", f);
   for (const auto& l : left_out) fmt::print("\nleft out: {}\n", l);
+  for (const auto& l : ctx.without_preprocessing) fmt::print("\nwithout the paper's pre-processing: {}\n", l);
   fmt::print("\nwrote {0}/results.csv, {0}/summary.csv, {0}/summary.json, {0}/report.md, {0}/run.json\n", a.out);
   return result.units_missing > 0 ? kInterrupted : 0;
 }

@@ -77,8 +77,8 @@ TEST(ExperimentTargets, TheReportSaysWhichAreMetWithTheNumbers) {
   r.plants = {plant("p1", 20, 23, 0.95), plant("p2", 13, 21, 0.85)};
   const auto md = internal::targets_section(e, r);
   EXPECT_NE(md.find("**3 of 4 targets not met.**"), std::string::npos) << md;
-  EXPECT_NE(md.find("| leaves_found | p1 | >= 20 | 20 of 23 (22 predicted: 1 merging two or more true leaves, 1 "
-                    "spurious, 0 true leaves split) | met | III-C: 21 of 23 |"),
+  EXPECT_NE(md.find("| leaves_found | p1 | >= 20 | 20 of 23 (22 predicted: 20 matched, 1 fragments of a true leaf, 1 "
+                    "spurious; 1 merging two or more true leaves; 0 true leaves split) | met | III-C: 21 of 23 |"),
             std::string::npos)
       << md;
   EXPECT_NE(md.find("| leaves_found | p2 | >= 19 | 13 of 21 "), std::string::npos) << md;

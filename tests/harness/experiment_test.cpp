@@ -256,7 +256,8 @@ TEST(Experiment, OptionSweepGroupsAndFits) {
   std::ofstream(tables / "fits.csv")
       << "relation,x,y,model,published_formula,published_r2,published_rmse,rmse_unit,n\n"
          "ref,measured_area,reference_area,linear,y = x,0.99,1.0,cm2,9\n"
-         "ref,measured_mass,reference_mass,power,y = x^2,0.9,1.0,g,9\n";
+         "ref,measured_mass,reference_mass,power,y = x^2,0.9,1.0,g,9\n"
+         "ref,measured_area,reference_area,power_offset,y = 44.17x^0.4321 - 2688,0.95,72.43,cm2,9\n";
   const auto file = write(d, "x.yaml",
                           "name: tiny\npreset: eggplant-kinect\ncount: 4\nseed: 3\nmethods: 'lw.boundary_polygon,lw.cross_section'\n"
                           "bootstrap: 20\nsettings: {lw.boundary_polygon: {strip_width: 0.003}, lw.cross_section: {bin_width: 0}}\n"
@@ -279,6 +280,10 @@ TEST(Experiment, OptionSweepGroupsAndFits) {
       << md;
   EXPECT_NE(md.find("| measured_mass | reference_mass | power | y = x^2 | 0.9 | 1.0 g | not mapped |"), std::string::npos)
       << md;
+  // The published formula at our x (issue 17): y = x gives an RMSE; lettuce-kinect Table 3's printed total-area
+  // formula is negative for leaves of a few hundred cm2 and is flagged.
+  EXPECT_NE(md.find("| 9 / 4 | RMSE "), std::string::npos) << md;
+  EXPECT_NE(md.find("| **flagged**: gives y <= 0 for 4 of our 4 x"), std::string::npos) << md;
   EXPECT_NE(md.find("## Sweep: mape against option `strip_width` of `lw.boundary_polygon`"), std::string::npos) << md;
   // The sweep ran the method at both values, and the values matter.
   const CsvTable sweep = read_csv(out / "sweeps/strips/sweep.csv");

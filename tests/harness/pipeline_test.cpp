@@ -449,3 +449,17 @@ TEST(Pipelines, RowsWithoutAFileAreOnePlantEach) {
   EXPECT_EQ(r.plants[0].points, 50u);
   EXPECT_EQ(r.plants[1].points, 0u);  // above the box
 }
+
+// Methods run on their own are told apart from their paper's pipeline
+// (issue 17): the eggplant-lw methods' paper cleans the leaves first.
+TEST(Pipelines, PreprocessingNotesNameThePapersPipelineAndItsCleaningStages) {
+  const auto notes = preprocessing_notes({"lw.cross_section", "lw.cutting_plane", "volume.alpha_shape"});
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0],
+            "`lw.cross_section`, `lw.cutting_plane` measured the points as the dataset gives them; their paper's "
+            "pipeline `eggplant-lw` (eggplant-lw 2.1-2.2) first applies filter.radius_outlier, smooth.mls "
+            "(`traitbench run --pipeline eggplant-lw` runs them so)");
+  // A method of a paper whose pipeline cleans nothing, or of no pipeline: no note.
+  EXPECT_TRUE(preprocessing_notes({"volume.alpha_shape"}).empty());
+  EXPECT_TRUE(preprocessing_notes({}).empty());
+}
