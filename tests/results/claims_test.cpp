@@ -136,8 +136,10 @@ std::vector<fs::path> findings_texts(const fs::path& results) {
 
 TEST(Claims, EveryReferencedNumberMatchesItsFile) {
   const fs::path results = fs::path(tb::test::source_dir()) / "results";
-  // A number (− or - sign, decimals), up to 16 characters of unit, the reference.
-  const std::regex claim(R"(((?:−|-)?)([0-9]+(?:\.[0-9]+)?)([^<0-9\n]{0,16})<!-- ref: ([^>]*?) -->)");
+  // A number (− or - sign, thousands separated by commas or not, decimals), up
+  // to 16 characters of unit, the reference.
+  const std::regex claim(
+      R"(((?:−|-)?)((?:[0-9]{1,3}(?:,[0-9]{3})+|[0-9]+)(?:\.[0-9]+)?)([^<0-9\n]{0,16})<!-- ref: ([^>]*?) -->)");
   std::vector<std::string> problems;
   std::size_t checked = 0;
   for (const auto& path : findings_texts(results)) {
@@ -146,7 +148,8 @@ TEST(Claims, EveryReferencedNumberMatchesItsFile) {
     for (auto it = std::sregex_iterator(text.begin(), text.end(), claim); it != std::sregex_iterator(); ++it) {
       const auto& m = *it;
       ++checked;
-      const std::string shown = m[2].str();
+      std::string shown = m[2].str();
+      std::erase(shown, ',');
       const double printed = (m[1].length() ? -1.0 : 1.0) * std::stod(shown);
       const auto dot = shown.find('.');
       const int decimals = dot == std::string::npos ? 0 : static_cast<int>(shown.size() - dot - 1);
