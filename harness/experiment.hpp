@@ -60,6 +60,8 @@
 //     method_prefix: "lw."       # the CSV's method names with this prefix are our ids
 //     traits: {plant_height: height_extent}     # the CSV's trait names -> ours
 //     methods: {plant_height: height.extent}    # the CSV's (or our) trait -> method, when the CSV has no method column
+//     n_from: t.csv              # the paper's n per row: its rows in this per-item table
+//     select_largest: leaf_area  # also score ours on the paper's n largest items per group
 //     unit: cm                   # unit of the published column for dimensional metrics (mae,
 //     unit_column: mae_unit      #   rmse, bias): m, cm, mm, cm2, mm2, m2, cm3, deg; or read per row
 //   rows:                        # a per-item table (corn-tof Tables 1-2, corn-kinect Table 1):
@@ -150,6 +152,13 @@ struct PublishedSpec {
   // the two tables share (Table I's averages: the leaves of Table I's
   // per-leaf rows of the same method, species and sample).
   std::string n_from;
+  // The paper's own selection (issue 17, point 3): with group and the
+  // paper's n, ours is also scored on the n items of each group with the
+  // largest true value of this trait among the items delivered (not the
+  // leaves a pipeline did not find): mvs-ornamentals III-D "We select
+  // segmented leaves that are large enough" (12 / 11 / 8 / 8). Empty: no
+  // second table.
+  std::string select_largest;
 };
 
 struct RowsSpec {

@@ -426,8 +426,87 @@ std::string rows_section(const ExperimentSpec& e, const RowsSpec& spec, const Co
   return md;
 }
 
+// The paper's n of a published row (PublishedSpec::n_from); 0: not known.
+std::size_t published_paper_n(const PublishedSpec& p, const CsvTable& table, const std::vector<std::string>& row,
+                              const ExperimentContext& ctx) {
+  if (table.column("n") >= 0) {
+    int n = 0;
+    return parse_int(cell(table, row, "n"), n) && n > 0 ? static_cast<std::size_t>(n) : 0;
+  }
+  if (p.n_from.empty()) return 0;
+  const CsvTable n_table = read_csv(ctx.paper_tables / p.n_from);
+  std::vector<std::pair<int, std::string>> shared;  // n_table column, this row's value
+  for (std::size_t c = 0; c < table.header.size(); ++c)
+    if (const int k = n_table.column(table.header[c]); k >= 0) shared.emplace_back(k, row[c]);
+  std::size_t n = 0;
+  for (const auto& r : n_table.rows)
+    n += std::all_of(shared.begin(), shared.end(),
+                     [&](const auto& kv) { return r[static_cast<std::size_t>(kv.first)] == kv.second; });
+  return n;
+}
+
+namespace {
+
+// The run's rows of the samples each group's paper selection keeps: per
+// group, the paper's n (`paper_n_of_group`) delivered items with the largest
+// truth of `trait`, ties by sample id. Rows of items not delivered
+// (not_found) are not candidates.
+RunResult paper_selection(const RunResult& run, Trait trait, const std::map<std::string, std::size_t>& paper_n_of_group,
+                          std::map<std::string, std::size_t>& kept) {
+  std::map<std::string, std::vector<std::pair<double, std::string>>> candidates;  // group -> (truth, sample)
+  std::set<std::pair<std::string, std::string>> seen;
+  for (const auto& r : run.rows) {
+    if (r.trait != trait || !r.truth || (!r.ok && r.failure == Failure::NotFound)) continue;
+    if (seen.insert({r.group, r.sample_id}).second) candidates[r.group].emplace_back(*r.truth, r.sample_id);
+  }
+  std::set<std::string> keep;
+  for (auto& [group, items] : candidates) {
+    const auto it = paper_n_of_group.find(group);
+    if (it == paper_n_of_group.end()) continue;
+    std::sort(items.begin(), items.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    const std::size_t n = std::min(it->second, items.size());
+    kept[group] = n;
+    for (std::size_t i = 0; i < n; ++i) keep.insert(items[i].second);
+  }
+  RunResult out = run;
+  out.rows.clear();
+  out.spurious_leaves.clear();  // coverage of the whole run, not of a selection
+  for (const auto& r : run.rows)
+    if (keep.contains(r.sample_id)) out.rows.push_back(r);
+  return out;
+}
+
+}  // namespace
+
 std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
                               const ExperimentContext& ctx) {
+  std::string md = published_table(e, p, main, ctx, "");
+  if (p.select_largest.empty()) return md;
+  // The paper's n per group, from its rows.
+  const CsvTable table = read_csv(ctx.paper_tables / p.file);
+  const std::string species(find_preset(e.preset).species);
+  std::map<std::string, std::size_t> paper_n;
+  for (const auto& row : table.rows) {
+    if (other_species(table, row, species)) continue;
+    const std::size_t n = published_paper_n(p, table, row, ctx);
+    auto& g = paper_n[expand(p.group, table, row, p.file)];
+    g = std::max(g, n);
+  }
+  std::map<std::string, std::size_t> kept;
+  Configured selected;
+  selected.run = paper_selection(main.run, parse_trait(p.select_largest), paper_n, kept);
+  std::string counts;
+  for (const auto& [g, n] : kept) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", g, n);
+  return md + published_table(e, p, selected, ctx,
+                              fmt::format("on the paper's selection: per group, its n delivered items with the largest "
+                                          "true {} ({}), as the paper measured only leaves \"large enough\"",
+                                          p.select_largest, counts.empty() ? "none" : counts));
+}
+
+std::string published_table(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
+                            const ExperimentContext& ctx, const std::string& selection) {
   const CsvTable table = read_csv(ctx.paper_tables / p.file);
   if ((table.column("method") < 0 && p.methods.empty()) || table.column(p.column) < 0 ||
       (p.trait.empty() && table.column("trait") < 0))
@@ -441,25 +520,9 @@ std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, c
     bo.seed = e.seed;
     by_group = summarize(main.run, bo, true);
   }
-  std::optional<CsvTable> n_table;
-  if (!p.n_from.empty()) n_table = read_csv(ctx.paper_tables / p.n_from);
-  // The paper's n of a row (PublishedSpec::n_from); 0: not known.
-  const auto paper_n = [&](const std::vector<std::string>& row) -> std::size_t {
-    if (table.column("n") >= 0) {
-      int n = 0;
-      return parse_int(cell(table, row, "n"), n) && n > 0 ? static_cast<std::size_t>(n) : 0;
-    }
-    if (!n_table) return 0;
-    std::vector<std::pair<int, std::string>> shared;  // n_table column, this row's value
-    for (std::size_t c = 0; c < table.header.size(); ++c)
-      if (const int k = n_table->column(table.header[c]); k >= 0) shared.emplace_back(k, row[c]);
-    std::size_t n = 0;
-    for (const auto& r : n_table->rows)
-      n += std::all_of(shared.begin(), shared.end(),
-                       [&](const auto& kv) { return r[static_cast<std::size_t>(kv.first)] == kv.second; });
-    return n;
-  };
-  std::string md = fmt::format("\n## Against the paper ({}, `{}`)\n\n", p.file, p.metric);
+  const auto paper_n = [&](const std::vector<std::string>& row) { return published_paper_n(p, table, row, ctx); };
+  std::string md = fmt::format("\n## Against the paper ({}, `{}`){}\n\n", p.file, p.metric,
+                               selection.empty() ? "" : ", " + selection);
   if (!p.group.empty()) md += "Per group of samples (the paper's samples are our groups; its leaves are not ours, so "
                               "only the group figures compare).\n\n";
   md += fmt::format("n: the items each side's figure averages (ours: scored rows, of the true items there were). A row "
@@ -522,7 +585,7 @@ std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, c
                       num(s->agreement.at("mape").value), num(s->agreement.at("rmse").value * u.per_si), u.name,
                       num(s->agreement.at("bias").value * u.per_si), u.name, n_cell);
   }
-  if (p.per_item) {
+  if (p.per_item && selection.empty()) {
     // Each sample's own value, per group, a column per method (Table I's layout).
     std::set<std::string> methods;
     for (const auto& row : table.rows)

@@ -74,7 +74,7 @@ SettingsById read_settings(const ExperimentSpec& e, const Value& v) {
 PublishedSpec read_published(const Value& p) {
   p.expect_map("expected a mapping (or a list of them)");
   p.expect_keys({"file", "metric", "column", "trait", "group", "per_item", "method_prefix", "traits", "methods",
-                 "unit", "unit_column", "n_from"});
+                 "unit", "unit_column", "n_from", "select_largest"});
   PublishedSpec ps;
   ps.file = p.get<std::string>("file", "");
   ps.metric = p.get<std::string>("metric", "r2");
@@ -88,6 +88,11 @@ PublishedSpec read_published(const Value& p) {
   ps.unit = p.get<std::string>("unit", "");
   ps.unit_column = p.get<std::string>("unit_column", "");
   ps.n_from = p.get<std::string>("n_from", "");
+  ps.select_largest = p.get<std::string>("select_largest", "");
+  if (const auto s = p.find("select_largest")) {
+    check_trait(*s);
+    if (ps.group.empty()) p.fail_at("select_largest", "needs published.group (the paper's n is per group)");
+  }
   if (const auto u = p.find("unit")) check_unit(*u);
   if (ps.file.empty()) p.fail_at("file", "required");
   if (!find_metric(ps.metric)) p.fail_at("metric", "unknown metric '" + ps.metric + "'");

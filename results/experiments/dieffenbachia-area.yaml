@@ -16,6 +16,7 @@ published:
   metric: laa
   column: published_mean_laa_pct
   n_from: mvs-ornamentals_table1_laa.csv                 # the paper's n per sample: its measurable leaves (Table I)
+  select_largest: leaf_area   # also on the paper's selection: III-D "We select segmented leaves that are large enough"
   trait: leaf_area
   group: "sample_{sample}"
   per_item: true

@@ -20,6 +20,7 @@ published:
     metric: mape
     column: published_mean_error_pct
     n_from: mvs-ornamentals_table2_lw_error.csv   # the paper's n per sample: its rows of Table II
+    select_largest: leaf_area   # also on the paper's selection: III-D "We select segmented leaves that are large enough"
     group: "sample_{sample}"
     methods: {leaf_length: lw.pca_box, leaf_width: lw.pca_box}
 # mvs-ornamentals III-C: "9 leaves are finally segmented ... from the original

@@ -2,6 +2,7 @@
 // dataset, run, paper comparison and sweep all written).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <fstream>
@@ -175,6 +176,43 @@ TEST(Experiment, PaperFiguresShowBothSidesNAndRefuseTooFewItems) {
   EXPECT_NE(md.find("| `lw.boundary_polygon` | leaf_length | 0.95 | **not comparable** (scored on 5) | | | | | 12 / 5 |"),
             std::string::npos)
       << md;
+}
+
+// The paper's own selection (select_largest): ours again on each group's
+// paper-n items with the largest true value, here the 6 largest of 8 leaves.
+TEST(Experiment, PaperFiguresAlsoOnThePapersSelection) {
+  tb::test::TempDir d;
+  const auto tables = d.folder("tables");
+  std::ofstream(tables / "avg.csv") << "method,g,published_mean_laa_pct\nboundary_polygon,leaf,97.5\n";
+  std::ofstream(tables / "items.csv") << "method,g,item,published_laa_pct\n";
+  for (int i = 1; i <= 6; ++i) std::ofstream(tables / "items.csv", std::ios::app) << "boundary_polygon,leaf," << i << ",97\n";
+  const auto file = write(d, "x.yaml",
+                          "name: tiny\npreset: eggplant-kinect\ncount: 8\nseed: 2\nmethods: lw.boundary_polygon\nbootstrap: 20\n"
+                          "published:\n  - {file: avg.csv, metric: laa, column: published_mean_laa_pct, n_from: items.csv,\n"
+                          "     trait: leaf_area, group: '{g}', method_prefix: 'lw.', select_largest: leaf_area}\n");
+  const auto out = d.path() / "out";
+  const std::string md = run_experiment(read_experiment(file), out, with_tables(tables));
+  const auto all = md.find("| `lw.boundary_polygon` | leaf_area | leaf | 97.5 | ");
+  ASSERT_NE(all, std::string::npos) << md;
+  EXPECT_NE(md.substr(all, md.find('\n', all) - all).find("| 6 / 8 |"), std::string::npos) << md;
+  const auto sel = md.find("## Against the paper (avg.csv, `laa`), on the paper's selection: per group, its n delivered "
+                           "items with the largest true leaf_area (leaf 6)");
+  ASSERT_NE(sel, std::string::npos) << md;
+  const auto row = md.find("| `lw.boundary_polygon` | leaf_area | leaf | 97.5 | ", sel);
+  ASSERT_NE(row, std::string::npos) << md;
+  const std::string line = md.substr(row, md.find('\n', row) - row);
+  EXPECT_NE(line.find("| 6 / 6 |"), std::string::npos) << line;
+  // Its laa is the mean over the 6 leaves of largest true area, from results.csv.
+  const CsvTable results = read_csv(out / "run/results.csv");
+  const auto col = [&](const char* name) { return static_cast<std::size_t>(results.column(name)); };
+  std::vector<std::pair<double, double>> leaves;  // truth, estimate
+  for (const auto& r : results.rows)
+    if (r[col("trait")] == "leaf_area") leaves.emplace_back(std::stod(r[col("truth")]), std::stod(r[col("estimate")]));
+  ASSERT_EQ(leaves.size(), 8u);
+  std::sort(leaves.rbegin(), leaves.rend());
+  double laa = 0.0;
+  for (std::size_t i = 0; i < 6; ++i) laa += 100.0 * (1.0 - std::abs(leaves[i].second - leaves[i].first) / leaves[i].first);
+  EXPECT_NE(line.find(fmt::format("| 97.5 | {:.4g} [", laa / 6.0)), std::string::npos) << line << " " << laa / 6.0;
 }
 
 // Per-item tables (corn-tof Tables 1-2): the paper's rows as printed, a
