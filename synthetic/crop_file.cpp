@@ -330,6 +330,18 @@ const std::vector<Key>& table() {
               "optical axis below horizontal", per_crop_rig)
         .integer("rig.frames_averaged", [](Preset& p) -> int& { return p.rig.capture.frames_averaged; },
                  closed(1, 1000), "frames", "depth frames averaged per view", per_crop_rig)
+        .real("rig.noise_scale", [](Preset& p) -> double& { return p.rig.capture.noise_scale; }, closed(0, 100), "",
+              "multiplies the camera's axial depth noise (1: its published model, 0: noise-free depths)",
+              "ours: 1 keeps the sensor model (synthetic/sensor_noise.hpp); other values for ablations")
+        .choice<bool>("rig.flying_pixels", [](Preset& p) -> bool& { return p.rig.capture.flying_pixels; },
+                      {"on", "off"}, {true, false},
+                      "mixed pixels at depth edges (a point between the surfaces a pixel straddles)",
+                      "ours: on keeps the sensor model (synthetic/sensor_depth_camera.hpp); off for ablations")
+        .real("rig.scatter_fraction", [](Preset& p) -> double& { return p.rig.capture.scatter_fraction; },
+              closed(0, 1), "",
+              "fraction of a translucent leaf's returns measured a few mm too deep (light scattered inside it)",
+              "ours: 0.3 keeps the sensor model (synthetic/sensor_depth_camera.hpp, lettuce-kinect 2.4.1); 0 for "
+              "ablations")
         .real("rig.crop_radius_m", [](Preset& p) -> double& { return p.crop_radius; }, open(0, 1), "m",
               "depth-camera and ideal scans keep the points within this distance of the table's axis (inside the "
               "wall 1 m behind it)",

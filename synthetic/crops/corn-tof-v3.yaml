@@ -38,6 +38,9 @@ rig:  # the turntable set-up of the depth cameras (kinect_v2, sr4000)
   distance_m: 1                       # camera centre to the aim point; number in (0, 10] m; source: per crop: rig.source
   tilt_down_deg: 0                    # optical axis below horizontal; number in [-89, 89] deg; source: per crop: rig.source
   frames_averaged: 1                  # depth frames averaged per view; integer in [1, 1000] frames; source: per crop: rig.source
+  noise_scale: 1                      # multiplies the camera's axial depth noise (1: its published model, 0: noise-free depths); number in [0, 100]; source: ours: 1 keeps the sensor model (synthetic/sensor_noise.hpp); other values for ablations
+  flying_pixels: on                   # mixed pixels at depth edges (a point between the surfaces a pixel straddles); one of on | off; source: ours: on keeps the sensor model (synthetic/sensor_depth_camera.hpp); off for ablations
+  scatter_fraction: 0.3               # fraction of a translucent leaf's returns measured a few mm too deep (light scattered inside it); number in [0, 1]; source: ours: 0.3 keeps the sensor model (synthetic/sensor_depth_camera.hpp, lettuce-kinect 2.4.1); 0 for ablations
   crop_radius_m: 0.4                  # depth-camera and ideal scans keep the points within this distance of the table's axis (inside the wall 1 m behind it); number in (0, 1) m; source: ours: the papers' pass-through filters
   source: "corn-tof 3.1: SR4000, 72 views at 5 deg; level camera (2.1.3 turns every view about the camera's own y axis, exact only with tilt 0); distance 1.0 m (beyond the SR4000's 0.8 m calibrated minimum, a V3 plant inside the 34.6 deg vertical field) and aim height 0.3 m ours"  # where this crop's rig numbers come from; text; source: ours
 mvs:  # the multi-view stereo camera rings (sensor mvs)

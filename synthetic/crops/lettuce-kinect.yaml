@@ -44,6 +44,9 @@ rig:  # the turntable set-up of the depth cameras (kinect_v2, sr4000)
   distance_m: 0.75                    # camera centre to the aim point; number in (0, 10] m; source: per crop: rig.source
   tilt_down_deg: 45                   # optical axis below horizontal; number in [-89, 89] deg; source: per crop: rig.source
   frames_averaged: 50                 # depth frames averaged per view; integer in [1, 1000] frames; source: per crop: rig.source
+  noise_scale: 1                      # multiplies the camera's axial depth noise (1: its published model, 0: noise-free depths); number in [0, 100]; source: ours: 1 keeps the sensor model (synthetic/sensor_noise.hpp); other values for ablations
+  flying_pixels: on                   # mixed pixels at depth edges (a point between the surfaces a pixel straddles); one of on | off; source: ours: on keeps the sensor model (synthetic/sensor_depth_camera.hpp); off for ablations
+  scatter_fraction: 0.3               # fraction of a translucent leaf's returns measured a few mm too deep (light scattered inside it); number in [0, 1]; source: ours: 0.3 keeps the sensor model (synthetic/sensor_depth_camera.hpp, lettuce-kinect 2.4.1); 0 for ablations
   crop_radius_m: 0.4                  # depth-camera and ideal scans keep the points within this distance of the table's axis (inside the wall 1 m behind it); number in (0, 1) m; source: ours: the papers' pass-through filters
   source: "lettuce-kinect 2.2: Kinect v2, 18 views at 20 deg, 50 frames averaged per view; 2.1: facing the plant 45 deg downward from about 0.75 m; aim height 0.2 m ours (just above the 0.17 m pot rim)"  # where this crop's rig numbers come from; text; source: ours
 mvs:  # the multi-view stereo camera rings (sensor mvs)
