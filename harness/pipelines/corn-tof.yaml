@@ -18,6 +18,8 @@ steps:
   - stage: reg.turntable
     optional_without_views: true
   - stage: reg.icp
+    # pairs closer than the pot's radius times the table's step (ours: 0.08 m x 5 deg = 7 mm; choices)
+    settings: {max_correspondence: 0.007}
     optional_without_views: true
   - stage: filter.box
     # keeps |x|, |y| <= 0.4 m and z in [0.172, 2] m
@@ -42,3 +44,9 @@ choices:
     above the soil, so the stem's hidden lowest 3 cm are lost with it
   - >-
     the box also drops the backdrop 0.4 m from the axis, as the synthetic merged scans are cropped
+  - >-
+    ICP pairs only points closer than 7 mm (corn-tof is silent; PCL's basic ICP pairs at any distance): the
+    mixed pixels at the silhouettes of the pot and the table stand still in the camera's frame, so in the
+    turntable frame those of two consecutive views lie r x 5 deg apart, 7 mm at the pot's radius (0.08 m) and
+    more beyond it; views added one by one (2.1.4) that pair them turn back towards the view before (2 cm: 5-8
+    deg RMS after 72 views even from exact poses; results/corn-tof-pipeline/ABLATION.md)

@@ -2,7 +2,8 @@
 # pipeline (run --pipeline corn-tof: per-view statistical filter k = 10,
 # alpha = 10; turntable rotation by the acquisition angle; ICP m = 100,
 # r = 0.256 deg, t = 0.0003 m, views added one by one to the model grown
-# from view 0 (2.1.4); merged statistical filter k = 30, alpha =
+# from view 0 (2.1.4), pairs within 7 mm (ours, the pipeline's choices);
+# merged statistical filter k = 30, alpha =
 # 0.05; slice / ellipse stem; leaf cutting; MLS per leaf; then the stem,
 # height, leaf and angle methods) on the corn-tof-v3 preset's 5 V3 plants,
 # 72 views at 5 deg. Table 3's figures beside ours (its "R²" is the squared
@@ -40,6 +41,11 @@ published:
 sweeps:
   - {name: icp_scheme, parameter: option, method: reg.icp, option: sequential, values: [0, 1], metric: mape}
   - {name: icp_limit, parameter: option, method: reg.icp, option: limit_correction, values: [1], metric: mape}
+# And ICP's correspondence distance (ours): 7 mm in the main run; 5 mm, and
+# the 2 cm that let the one-by-one scheme pair the camera-fixed mixed pixels
+# of consecutive views (results/corn-tof-pipeline/ABLATION.md).
+  - {name: icp_correspondence, parameter: option, method: reg.icp, option: max_correspondence, values: [0.005, 0.02],
+     metric: mape}
 # Tables 1 and 2 row by row: the paper's plants and leaves, ours beside.
 rows:
   - file: corn-tof_table1_stem.csv

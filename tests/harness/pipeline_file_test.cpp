@@ -37,7 +37,10 @@ TEST(PipelineFiles, BuiltinsHoldThePapersValues) {
   ASSERT_EQ(tof.measures.size(), 6u);
   EXPECT_EQ(tof.measures[5].method, "angle.skeleton");
   EXPECT_TRUE(tof.measures[5].settings.empty());
-  EXPECT_EQ(tof.choices.size(), 2u);
+  // ICP's correspondence distance (ours): below the camera-fixed mixed pixels' step between views.
+  EXPECT_EQ(tof.steps[2].stage, "reg.icp");
+  EXPECT_EQ(tof.steps[2].settings, (Settings{{"max_correspondence", "0.007"}}));
+  EXPECT_EQ(tof.choices.size(), 3u);
   EXPECT_EQ(tof.choices[1], "the box also drops the backdrop 0.4 m from the axis, as the synthetic merged scans are cropped");
 
   const Pipeline& egg = find_pipeline("eggplant-lw");
