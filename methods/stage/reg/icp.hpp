@@ -4,7 +4,11 @@
 // t = 0.0003 m), which we read as PCL's convergence test: a view's ICP stops
 // when one iteration's update rotates by less than r and moves by less than
 // t (the paper's "ICP will not rotate the source point cloud by an angle
-// more than r" describes those epsilons). Read literally, the same sentence
+// more than r" describes those epsilons: m, r and t are exactly the defaults
+// of PCL's DefaultConvergenceCriteria, max_iterations_(100),
+// rotation_threshold_(0.99999) "0.256 degrees", translation_threshold_(3e-4
+// * 3e-4) "0.0003 meters", documented there as the allowed difference
+// between two consecutive transformations). Read literally, the same sentence
 // caps each view's correction at r and t: limit_correction = true (the
 // rotation of a view's correction, per round in the all-others scheme,
 // scaled down to r, its translation to t). Reads Sample::views from their
@@ -27,11 +31,19 @@
 //       of one view's), no view is privileged, and the views run in parallel
 //       (TBB) while staying deterministic (each view reads only the previous
 //       round's poses).
-//   max correspondence distance 0.02 m: pairs farther apart are not matched.
-//       It must exceed the rough alignment's error (a 1 deg error of a pose
-//       moves points 0.75-1 m from the camera by 13-17 mm) and stay below
-//       the gaps between distinct surfaces that must not pair (lettuce
-//       leaves a few cm apart, the pot wall and the plant).
+//   max correspondence distance 0.02 m: pairs farther apart are not matched
+//       (PCL's default: no limit). It must exceed the rough alignment's error
+//       (a 1 deg error of a pose moves points 0.75-1 m from the camera by
+//       13-17 mm) and stay below the gaps between distinct surfaces that must
+//       not pair (lettuce leaves a few cm apart, the pot wall and the plant).
+//       Among those: the mixed pixels at the silhouettes of the pot and the
+//       table stand still in the camera's frame, so those of two views dh
+//       apart lie r dh apart in the turntable frame (r from the axis); the
+//       sequential scheme pairs them across consecutive views and each view
+//       turns back towards the one before. corn-tof's 72 views at 5 deg put
+//       them 7 mm apart at the pot's radius: its pipeline pairs within 7 mm
+//       (harness/pipelines/corn-tof.yaml; at 2 cm the views drifted 5-8 deg
+//       even from exact poses, results/corn-tof-pipeline/ABLATION.md).
 //   icp region and source subsampling: methods/stage/common/view_alignment.hpp.
 //   rounds 3, stopping early when no view moved by more than r and t in a
 //       round; each view's correction scaled by (N-1)/N (in the small-motion
@@ -51,7 +63,8 @@
 // constrain nothing. Boxes (1 deg, 5 mm per view): rotation RMS 1.0 ->
 // 3.1 deg (all-others: down); a synthetic lettuce (18 views, 0.5 deg,
 // 2 mm): 0.5 -> 1.6 deg (all-others: 0.49); corn-tof's 72 SR4000 views:
-// 0.5 -> 5-7.5 deg (results/corn-tof-pipeline).
+// 0.5 -> 5-7.5 deg at 2 cm, 0.76-0.95 deg at 7 mm
+// (results/corn-tof-pipeline/ABLATION.md).
 //
 // After reg.icp each view's reported_pose holds the pose the stage settled
 // on, so that a later stage continues from it. Deterministic: no random
