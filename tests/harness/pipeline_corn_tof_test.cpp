@@ -15,7 +15,10 @@
 // at 7.6 / 6.0 deg and 139 / 113 mm (rough alignment 14.1 / 13.4 mm); at
 // 7 mm at 0.76 / 0.95 deg and 13.5 / 17.6 mm: it no longer drifts but does
 // not remove the perturbation either (plant 2 ends worse than its rough
-// alignment), so the bounds below are on drift, not on a correction.
+// alignment), so the bounds below are on drift, not on a correction. They
+// hold for plants 1-2 only: on the experiment's plants 3-5 the one-by-one
+// ICP at 7 mm still turns the views by 1.0-1.6 deg RMS and ends at 1.4-2.1
+// times the rough alignment's point RMS (ABLATION.md, "What remains").
 #include <gtest/gtest.h>
 
 #include <cstdio>
