@@ -24,7 +24,12 @@ RTCDevice shared_device() {
   static RTCDevice device = [] {
     // Without `verbose` Embree prints nothing; the error callback turns
     // asynchronous errors into a message we can read in tests.
-    RTCDevice d = rtcNewDevice(nullptr);
+    // max_isa=avx2: Embree picks its kernels by the CPU, and its AVX-512
+    // kernels hit grazing rays differently in the last bits, so the same
+    // seed gave other depth-camera scans on an AVX-512 machine (the crop
+    // hash test: every depth-camera preset). Capped, every x86-64 CPU with
+    // AVX2 traces the same rays (CPUs without AVX2 still differ).
+    RTCDevice d = rtcNewDevice("max_isa=avx2");
     if (d == nullptr) fail("raycast: Embree device creation failed");
     return d;
   }();
