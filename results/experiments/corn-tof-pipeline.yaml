@@ -46,6 +46,21 @@ sweeps:
 # of consecutive views (results/corn-tof-pipeline/ABLATION.md).
   - {name: icp_correspondence, parameter: option, method: reg.icp, option: max_correspondence, values: [0.005, 0.02],
      metric: mape}
+# Alg. 3's second pass (the two top leaves mended in the y-z view) off, and
+# the leaf angle against the PCA line of the stem points near each leaf
+# instead of the paper's centre line L (centre_line = false): each beside
+# the main run's default (PIPELINE_FINDINGS.md cites both).
+  - {name: leaf_cut_second_pass, parameter: option, method: seg.corn_leaf_cut, option: second_pass, values: [0],
+     metric: mape}
+  - {name: angle_centre_line, parameter: option, method: "angle.*", option: centre_line, values: [0], metric: mape}
+# corn-tof 3.1-3.4 measured every leaf of its five plants (Tables 1-2), from
+# views whose merge let it measure stem axes within about 1 mm (Table 1): the
+# pipeline should find every leaf, and ICP should end below the rough
+# alignment's residual (13.4-14.6 mm point RMS on these plants: ours, a
+# floor; the paper prints no residual).
+targets:
+  - {what: leaves_found_fraction, min: 1.0, source: "Tables 1-2: every leaf of the five plants measured"}
+  - {what: point_rms_m, max: 0.0134, source: "ours: ICP ends below the rough alignment's 13.4-14.6 mm (the paper prints no residual)"}
 # Tables 1 and 2 row by row: the paper's plants and leaves, ours beside.
 rows:
   - file: corn-tof_table1_stem.csv
