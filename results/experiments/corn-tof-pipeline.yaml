@@ -52,7 +52,10 @@ sweeps:
 # the main run's default (PIPELINE_FINDINGS.md cites both).
   - {name: leaf_cut_second_pass, parameter: option, method: seg.corn_leaf_cut, option: second_pass, values: [0],
      metric: mape}
-  - {name: angle_centre_line, parameter: option, method: "angle.*", option: centre_line, values: [0], metric: mape}
+  - {name: plane_angle_centre_line, parameter: option, method: angle.ransac_plane, option: centre_line, values: [0],
+     metric: mape}
+  - {name: skeleton_angle_centre_line, parameter: option, method: angle.skeleton, option: centre_line, values: [0],
+     metric: mape}
 # corn-tof 3.1-3.4 measured every leaf of its five plants (Tables 1-2), from
 # views whose merge let it measure stem axes within about 1 mm (Table 1): the
 # pipeline should find every leaf, and ICP should end below the rough
