@@ -15,7 +15,9 @@ steps:
   - stage: reg.turntable
     optional_without_views: true
   - stage: reg.icp
-    settings: {sequential: false}
+    # ICP run until it has minimised the error ("The Euclidean distance is used as the objective function to
+    # iterate continuously ... to minimize the error function of the registration point cloud"): see choices.
+    settings: {sequential: false, rounds: 10, rotation_epsilon_deg: 0.01, translation_epsilon: 0.00001}
     optional_without_views: true
   - stage: filter.box
     # keeps |x|, |y| <= 0.7 m and z in [0.252, 3] m
@@ -45,6 +47,13 @@ choices:
   - >-
     ICP aligns each view to all the others (sequential = false, ours): the paper does not say how its views
     were chained, and corn-tof's one-by-one scheme lets the early views' rotation drift into every later one
+  - >-
+    ICP's stopping rule is not printed (ours): an iteration that rotates a view by less than 0.01 deg and moves
+    it by less than 0.01 mm ends its ICP, and the all-others rounds stop after 10 or when no view moved by more
+    than that in a round. The paper iterates "to minimize the error function"; corn-tof's epsilons (0.256 deg,
+    0.3 mm, 3 rounds: reg.icp's defaults) stop it far from the minimum on these views: with the rig's poses off
+    by 0.5 deg and 2 mm the pair RMS stays at 3.0-3.5 mm against 2.8-2.9 mm converged, and 14 of 51 leaves are
+    found on the first five plants against 46 of 51 (results/corn-kinect-pipeline/ABLATION.md)
   - >-
     the stem is every point inside the stalk ellipse grown by 2 mm, fitted on the section 2 cm above the
     plant's lowest point within 5 cm of the axis (seg.stem_ellipse's defaults, ours)

@@ -45,7 +45,10 @@ TEST(PipelineFiles, BuiltinsHoldThePapersValues) {
   EXPECT_EQ(egg.summary, "hand-segmented Kinect leaves: radius outlier removal and MLS smoothing (PCL tutorials, refs. "
                          "43-44), then the length and width methods");
   const Pipeline& ck = find_pipeline("corn-kinect");
-  EXPECT_EQ(ck.steps[1].settings, (Settings{{"sequential", "false"}}));
+  EXPECT_EQ(ck.steps[1].settings, (Settings{{"sequential", "false"},
+                                           {"rounds", "10"},
+                                           {"rotation_epsilon_deg", "0.01"},
+                                           {"translation_epsilon", "0.00001"}}));
   EXPECT_EQ(ck.steps[2].settings.at("z_min"), "0.252");
   EXPECT_EQ(ck.steps[4].settings.at("spacing"), "0.0078");
   EXPECT_EQ(find_pipeline("mvs-ornamentals").steps[0].settings.at("z_max"), "0.672");
