@@ -39,3 +39,12 @@ rows:
     error: published_error_pct
     traits: {stalk_long_axis: stem_major_axis, stalk_short_axis: stem_minor_axis}
     methods: {stem_major_axis: stem.ransac_ellipse, stem_minor_axis: stem.ransac_ellipse}
+# corn-kinect measured the leaf areas of its 20 plants (Table 1, the area
+# figures) and segmented their stalks by the ellipse (its "(1) Ellipse
+# fitting of corn stalk"): at least 90 % of the leaves found and the stem
+# separated at precision and recall 0.9 (issue 16's targets; the paper
+# counts no leaves found and prints no point precision).
+targets:
+  - {what: leaves_found_fraction, min: 0.9, source: "Table 1: leaf areas of the 20 plants (target 90 % found)"}
+  - {what: stem_precision, min: 0.9, source: "the stalk ellipse segments the stem (target 0.9)"}
+  - {what: stem_recall, min: 0.9, source: "the stalk ellipse segments the stem (target 0.9)"}
