@@ -219,7 +219,7 @@ std::string targets_section(const ExperimentSpec& e, const PipelineResult& r) {
       std::size_t found = 0, truth = 0;
       for (const auto& p : r.plants) {
         if (p.segmentation) found += p.segmentation->leaves_found;
-        truth += p.segmentation ? p.segmentation->leaves_true : 0;
+        truth += p.segmentation ? p.segmentation->leaves_true : p.listed_leaves;  // a stopped plant's leaves count
         met = met && p.segmentation.has_value();  // a stopped plant's leaves are not found
       }
       const double f = truth ? static_cast<double>(found) / static_cast<double>(truth) : kNan;

@@ -98,6 +98,7 @@ void add_stopped_rows(PlantUnitOutput& out, const Sample& meta, const PipelineRu
     add_method_rows(out.rows, meta, *m, outcome);
   }
   add_not_found_rows(out.rows, plant, {}, context, "the plant's pipeline stopped before its leaves: " + out.plant.error);
+  if (plant && p.level != Level::Leaf) out.plant.listed_leaves = plant->leaves.size();
 }
 
 }  // namespace

@@ -126,6 +126,9 @@ struct PlantRecord {
   std::string error;
   std::size_t points = 0;     // after the last stage
   std::optional<SegmentationScore> segmentation;  // when a seg.* stage ran and the reference had labels
+  // The dataset's leaf rows of a plant that stopped (its true leaves, all
+  // not found); 0 otherwise (segmentation->leaves_true counts them then).
+  std::size_t listed_leaves = 0;
 };
 
 struct PipelineResult {

@@ -152,6 +152,7 @@ void to_json(json& j, const PlantRecord& r) {
   j = {{"plant_id", r.plant_id}, {"group", r.group}, {"species", r.species},
        {"ok", r.ok},             {"error", r.error}, {"points", r.points}};
   if (r.segmentation) j["segmentation"] = *r.segmentation;
+  if (r.listed_leaves > 0) j["listed_leaves"] = r.listed_leaves;
 }
 
 void from_json(const json& j, PlantRecord& r) {
@@ -163,6 +164,7 @@ void from_json(const json& j, PlantRecord& r) {
   r.points = j.at("points").get<std::size_t>();
   r.segmentation.reset();
   if (j.contains("segmentation")) r.segmentation = j.at("segmentation").get<SegmentationScore>();
+  r.listed_leaves = j.value("listed_leaves", std::size_t{0});
 }
 
 void to_json(json& j, const PlantUnit& u) {

@@ -93,6 +93,7 @@ TEST(ExperimentTargets, TheReportSaysWhichAreMetWithTheNumbers) {
   r.plants[0].ok = false;
   r.plants[0].error = "stage 4 (seg.stem_don): too few points";
   r.plants[0].segmentation.reset();
+  r.plants[0].listed_leaves = 23;
   e.targets = {{"leaves_found", 1, 20.0, std::nullopt, "x"}, {"leaves_found_fraction", 0, 0.5, std::nullopt, "x"}};
   const auto stopped = internal::targets_section(e, r);
   EXPECT_NE(stopped.find("| leaves_found | p1 | >= 20 | not scored (stopped: stage 4 (seg.stem_don): too few points) "
@@ -100,6 +101,8 @@ TEST(ExperimentTargets, TheReportSaysWhichAreMetWithTheNumbers) {
             std::string::npos)
       << stopped;
   EXPECT_NE(stopped.find("**2 of 2 targets not met.**"), std::string::npos) << stopped;
+  // Its 23 true leaves stay in the fraction's denominator.
+  EXPECT_NE(stopped.find("| 0.295 (13 of 44) |"), std::string::npos) << stopped;
 
   // All met; no targets: no section.
   r.plants[0] = plant("p1", 20, 23, 0.95);

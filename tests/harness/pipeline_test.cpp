@@ -385,6 +385,7 @@ TEST(Pipelines, TrueLeavesNotDeliveredAreCountedAsNotFound) {
   p.steps = {{"filter.hsi_plant", {}, false, false}, {"seg.region_growing", {}, false, false}};
   const auto stopped = run_pipeline(p, read_dataset(d), PipelineOptions{});
   ASSERT_FALSE(stopped.plants[0].ok);
+  EXPECT_EQ(stopped.plants[0].listed_leaves, 3u);  // its true leaves, for the targets' denominators
   std::size_t not_found = 0;
   for (const auto& row : stopped.run.rows) {
     EXPECT_EQ(row.failure, Failure::NotFound) << row.sample_id;
