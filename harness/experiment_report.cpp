@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <limits>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <regex>
 #include <set>
@@ -103,8 +103,8 @@ double per_si_of_fit_unit(const std::string& unit) {
 }
 
 // A printed model "y = a x + b", "y = a x - b", "y = a x^p", "y = a x^p +- c"
-// (a may be absent: 1)
-// (lettuce-kinect Table 3), as a function; nullopt for another form.
+// (lettuce-kinect Table 3; a absent: 1), as a function; nullopt for another
+// form.
 std::optional<std::function<double(double)>> published_model(const std::string& formula) {
   static const std::regex re(R"(^\s*y\s*=\s*([-+]?[0-9.]+)?\s*x(?:\^([-+]?[0-9.]+))?\s*(?:([-+])\s*([0-9.]+))?\s*$)");
   std::smatch m;
@@ -426,26 +426,31 @@ std::string rows_section(const ExperimentSpec& e, const RowsSpec& spec, const Co
   return md;
 }
 
-// The paper's n of a published row (PublishedSpec::n_from); 0: not known.
-std::size_t published_paper_n(const PublishedSpec& p, const CsvTable& table, const std::vector<std::string>& row,
-                              const ExperimentContext& ctx) {
+namespace {
+
+// The paper's n of a published row: its `n` column, else (PublishedSpec::
+// n_from) the rows of the per-item table `n_table` that agree with the row on
+// every column the two share; 0: not known.
+std::size_t published_paper_n(const CsvTable& table, const std::vector<std::string>& row, const CsvTable* n_table) {
   if (table.column("n") >= 0) {
     int n = 0;
     return parse_int(cell(table, row, "n"), n) && n > 0 ? static_cast<std::size_t>(n) : 0;
   }
-  if (p.n_from.empty()) return 0;
-  const CsvTable n_table = read_csv(ctx.paper_tables / p.n_from);
+  if (!n_table) return 0;
   std::vector<std::pair<int, std::string>> shared;  // n_table column, this row's value
   for (std::size_t c = 0; c < table.header.size(); ++c)
-    if (const int k = n_table.column(table.header[c]); k >= 0) shared.emplace_back(k, row[c]);
+    if (const int k = n_table->column(table.header[c]); k >= 0) shared.emplace_back(k, row[c]);
   std::size_t n = 0;
-  for (const auto& r : n_table.rows)
+  for (const auto& r : n_table->rows)
     n += std::all_of(shared.begin(), shared.end(),
                      [&](const auto& kv) { return r[static_cast<std::size_t>(kv.first)] == kv.second; });
   return n;
 }
 
-namespace {
+std::optional<CsvTable> read_n_table(const PublishedSpec& p, const ExperimentContext& ctx) {
+  if (p.n_from.empty()) return std::nullopt;
+  return read_csv(ctx.paper_tables / p.n_from);
+}
 
 // The run's rows of the samples each group's paper selection keeps: per
 // group, the paper's n (`paper_n_of_group`) delivered items with the largest
@@ -478,33 +483,8 @@ RunResult paper_selection(const RunResult& run, Trait trait, const std::map<std:
   return out;
 }
 
-}  // namespace
-
-std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
-                              const ExperimentContext& ctx) {
-  std::string md = published_table(e, p, main, ctx, "");
-  if (p.select_largest.empty()) return md;
-  // The paper's n per group, from its rows.
-  const CsvTable table = read_csv(ctx.paper_tables / p.file);
-  const std::string species(find_preset(e.preset).species);
-  std::map<std::string, std::size_t> paper_n;
-  for (const auto& row : table.rows) {
-    if (other_species(table, row, species)) continue;
-    const std::size_t n = published_paper_n(p, table, row, ctx);
-    auto& g = paper_n[expand(p.group, table, row, p.file)];
-    g = std::max(g, n);
-  }
-  std::map<std::string, std::size_t> kept;
-  Configured selected;
-  selected.run = paper_selection(main.run, parse_trait(p.select_largest), paper_n, kept);
-  std::string counts;
-  for (const auto& [g, n] : kept) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", g, n);
-  return md + published_table(e, p, selected, ctx,
-                              fmt::format("on the paper's selection: per group, its n delivered items with the largest "
-                                          "true {} ({}), as the paper measured only leaves \"large enough\"",
-                                          p.select_largest, counts.empty() ? "none" : counts));
-}
-
+// One "Against the paper" table over `main`'s rows; `selection` (when not
+// empty) names the selection of rows in its title.
 std::string published_table(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
                             const ExperimentContext& ctx, const std::string& selection) {
   const CsvTable table = read_csv(ctx.paper_tables / p.file);
@@ -520,7 +500,10 @@ std::string published_table(const ExperimentSpec& e, const PublishedSpec& p, con
     bo.seed = e.seed;
     by_group = summarize(main.run, bo, true);
   }
-  const auto paper_n = [&](const std::vector<std::string>& row) { return published_paper_n(p, table, row, ctx); };
+  const auto n_table = read_n_table(p, ctx);
+  const auto paper_n = [&](const std::vector<std::string>& row) {
+    return published_paper_n(table, row, n_table ? &*n_table : nullptr);
+  };
   std::string md = fmt::format("\n## Against the paper ({}, `{}`){}\n\n", p.file, p.metric,
                                selection.empty() ? "" : ", " + selection);
   if (!p.group.empty()) md += "Per group of samples (the paper's samples are our groups; its leaves are not ours, so "
@@ -609,6 +592,34 @@ std::string published_table(const ExperimentSpec& e, const PublishedSpec& p, con
     }
   }
   return md;
+}
+
+}  // namespace
+
+std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
+                              const ExperimentContext& ctx) {
+  std::string md = published_table(e, p, main, ctx, "");
+  if (p.select_largest.empty()) return md;
+  // The paper's n per group, from its rows.
+  const CsvTable table = read_csv(ctx.paper_tables / p.file);
+  const std::string species(find_preset(e.preset).species);
+  const auto n_table = read_n_table(p, ctx);
+  std::map<std::string, std::size_t> paper_n;
+  for (const auto& row : table.rows) {
+    if (other_species(table, row, species)) continue;
+    const std::size_t n = published_paper_n(table, row, n_table ? &*n_table : nullptr);
+    auto& g = paper_n[expand(p.group, table, row, p.file)];
+    g = std::max(g, n);
+  }
+  std::map<std::string, std::size_t> kept;
+  Configured selected;
+  selected.run = paper_selection(main.run, parse_trait(p.select_largest), paper_n, kept);
+  std::string counts;
+  for (const auto& [g, n] : kept) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", g, n);
+  return md + published_table(e, p, selected, ctx,
+                              fmt::format("on the paper's selection: per group, its n delivered items with the largest "
+                                          "true {} ({}), as the paper measured only leaves \"large enough\"",
+                                          p.select_largest, counts.empty() ? "none" : counts));
 }
 
 std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Configured& main,

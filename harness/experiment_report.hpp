@@ -10,7 +10,6 @@
 #include <utility>
 #include <vector>
 
-#include "core/csv.hpp"
 #include "harness/experiment.hpp"
 #include "harness/pipeline.hpp"
 #include "harness/plots.hpp"
@@ -44,13 +43,7 @@ struct Configured {
 // beside ours; the tables are read from context.paper_tables.
 [[nodiscard]] std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
                                             const ExperimentContext& context);
-// One "Against the paper" table over `main`'s rows; `selection` (when not
-// empty) names the selection of rows in its title.
-[[nodiscard]] std::string published_table(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
-                                          const ExperimentContext& context, const std::string& selection);
-// The paper's n of one row of a published table (PublishedSpec::n_from); 0: not known.
-[[nodiscard]] std::size_t published_paper_n(const PublishedSpec& p, const CsvTable& table,
-                                            const std::vector<std::string>& row, const ExperimentContext& context);
+
 [[nodiscard]] std::string rows_section(const ExperimentSpec& e, const RowsSpec& spec, const Configured& main,
                                        const ExperimentContext& context);
 [[nodiscard]] std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Configured& main,

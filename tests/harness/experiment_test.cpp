@@ -152,12 +152,22 @@ TEST(Experiment, SmallExperimentEndToEnd) {
 // Issue 17: both sides' n beside a paper's figure; the paper's n from its
 // `n` column or counted in a per-item table (n_from); a figure of ours on
 // fewer than half the paper's n, or under 5, is not printed beside it.
-TEST(Experiment, PaperFiguresShowBothSidesNAndRefuseTooFewItems) {
-  tb::test::TempDir d;
-  const auto tables = d.folder("tables");
+namespace {
+
+// A paper's group average (avg.csv: laa 97.5 for group "leaf") and the six
+// per-leaf rows that give its n (items.csv).
+void write_group_tables(const fs::path& tables) {
   std::ofstream(tables / "avg.csv") << "method,g,published_mean_laa_pct\nboundary_polygon,leaf,97.5\n";
   std::ofstream(tables / "items.csv") << "method,g,item,published_laa_pct\n";
   for (int i = 1; i <= 6; ++i) std::ofstream(tables / "items.csv", std::ios::app) << "boundary_polygon,leaf," << i << ",97\n";
+}
+
+}  // namespace
+
+TEST(Experiment, PaperFiguresShowBothSidesNAndRefuseTooFewItems) {
+  tb::test::TempDir d;
+  const auto tables = d.folder("tables");
+  write_group_tables(tables);
   std::ofstream(tables / "items.csv", std::ios::app) << "boundary_polygon,other,1,90\n";  // another group: not counted
   std::ofstream(tables / "many.csv") << "method,trait,published_r2,n\nboundary_polygon,leaf_length,0.95,12\n";
   const auto file = write(d, "x.yaml",
@@ -183,9 +193,7 @@ TEST(Experiment, PaperFiguresShowBothSidesNAndRefuseTooFewItems) {
 TEST(Experiment, PaperFiguresAlsoOnThePapersSelection) {
   tb::test::TempDir d;
   const auto tables = d.folder("tables");
-  std::ofstream(tables / "avg.csv") << "method,g,published_mean_laa_pct\nboundary_polygon,leaf,97.5\n";
-  std::ofstream(tables / "items.csv") << "method,g,item,published_laa_pct\n";
-  for (int i = 1; i <= 6; ++i) std::ofstream(tables / "items.csv", std::ios::app) << "boundary_polygon,leaf," << i << ",97\n";
+  write_group_tables(tables);
   const auto file = write(d, "x.yaml",
                           "name: tiny\npreset: eggplant-kinect\ncount: 8\nseed: 2\nmethods: lw.boundary_polygon\nbootstrap: 20\n"
                           "published:\n  - {file: avg.csv, metric: laa, column: published_mean_laa_pct, n_from: items.csv,\n"
