@@ -27,6 +27,7 @@ struct Row {
 struct Written {
   std::vector<Row> rows;
   std::size_t unseen = 0, points = 0;
+  std::size_t leaves_turned = 0, leaves_crossing = 0;
 };
 
 std::string pose_text(const Eigen::Isometry3d& pose) {
@@ -112,6 +113,8 @@ Written write_sample(const Preset& preset, int index, const SynthOptions& o) {
       write_mesh_ply(o.out / plant.true_mesh, s.model.scene.mesh, s.model.scene.face_label);
     }
     w.rows.push_back(std::move(plant));
+    w.leaves_turned = static_cast<std::size_t>(s.model.leaves_turned);
+    w.leaves_crossing = static_cast<std::size_t>(s.model.leaves_crossing);
   }
   for (std::size_t i = 0; i < s.model.leaves.size(); ++i) {
     const auto& leaf = s.model.leaves[i];
@@ -188,6 +191,8 @@ SynthSummary synthesize(const SynthOptions& o) {
   std::vector<ManifestEntry> entries;
   for (const auto& w : written) {
     summary.leaves_unseen += w.unseen;
+    summary.leaves_turned += w.leaves_turned;
+    summary.leaves_crossing += w.leaves_crossing;
     summary.points += w.points;
     for (const auto& r : w.rows) {
       (r.meta.level == Level::Plant ? summary.plant_rows : summary.leaf_rows) += 1;

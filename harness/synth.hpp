@@ -63,6 +63,8 @@ struct SynthSummary {
   int samples = 0;
   std::size_t plant_rows = 0, leaf_rows = 0;
   std::size_t leaves_unseen = 0;  // leaves below min_leaf_points
+  // PlantModel::leaves_turned and leaves_crossing, summed over the plants.
+  std::size_t leaves_turned = 0, leaves_crossing = 0;
   std::size_t points = 0;
   double seconds = 0.0;
 };

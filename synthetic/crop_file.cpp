@@ -234,7 +234,14 @@ const std::vector<Key>& table() {
         .interval("plant.outer_leaf_length_m", [](Preset& p) -> LeafRange& { return p.outer_leaf_length; },
                   open_closed(0, 0.5), "m",
                   "the outer leaf's length at day 28 and at day 71, linear in between; inner leaves shorter",
-                  "ours: typical of butter lettuce", lettuce, "plant.architecture lettuce");
+                  "ours: typical of butter lettuce", lettuce, "plant.architecture lettuce")
+        .choice<bool>("plant.separate_leaves", [](Preset& p) -> bool& { return p.separate_leaves; }, {"on", "off"},
+                      {true, false},
+                      "a leaf whose blade or petiole crosses an earlier leaf is turned about the stem (5 deg steps, "
+                      "up to 90 deg) to the first azimuth where it only touches: real leaves lie on one another "
+                      "but never pass through",
+                      "mvs-ornamentals II-F, Fig. 5 (its overlaps are all contacts); steps ours; off keeps the drawn "
+                      "azimuths", plants, "level plant");
 
     // Leaves.
     t.real("leaf.face_camera_within_deg", [](Preset& p) -> double& { return p.face_camera_within_deg; },

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "synthetic/leaf_contact.hpp"
 #include "synthetic/plant_truth.hpp"
 #include "synthetic/sensor_targets.hpp"
 
@@ -94,16 +95,64 @@ PlantModel build_plant(const PlantSpec& spec) {
   scene.append(stem, organ::stem, stem_mat);
   std::vector<const TriangleMesh*> blades, organs{&stem};
   double tissue = 0.0;
+  OrganObstacles placed_blades, placed_petioles;
   for (std::size_t i = 0; i < spec.leaves.size(); ++i) {
-    LeafSpec leaf = spec.leaves[i];
     const auto& at = spec.placements[i];
-    place_leaf(leaf, stem_surface_point(spec.stem, at.height, at.azimuth_deg), at.azimuth_deg, spec.stem.base,
-               spec.stem.axis);
-    try {
-      plant.leaves.push_back(build_leaf(leaf));
-    } catch (const Error& e) {
-      fail_usage(fmt::format("plant: leaf {}: {}", i + 1, e.what()));
+    const auto leaf_at = [&](double azimuth_deg) {
+      LeafSpec leaf = spec.leaves[i];
+      place_leaf(leaf, stem_surface_point(spec.stem, at.height, azimuth_deg), azimuth_deg, spec.stem.base,
+                 spec.stem.axis);
+      try {
+        return build_leaf(leaf);
+      } catch (const Error& e) {
+        fail_usage(fmt::format("plant: leaf {}: {}", i + 1, e.what()));
+      }
+    };
+    LeafModel leaf = leaf_at(at.azimuth_deg);
+    if (!placed_blades.empty()) {
+      // Its blade against earlier blades (closer than its thickness is inside
+      // one) and petioles (half of it); its petiole against earlier blades.
+      const double t = spec.leaves[i].thickness;
+      const auto contact = [&](const LeafModel& m) {
+        MeshContact c = placed_blades.contact(m.blade, t);
+        const MeshContact p = placed_petioles.contact(m.blade, 0.5 * t);
+        c.crossing_faces += p.crossing_faces;
+        c.interpenetrates = c.interpenetrates || p.interpenetrates;
+        if (m.petiole) {
+          const MeshContact q = placed_blades.contact(*m.petiole, 0.5 * t);
+          c.crossing_faces += q.crossing_faces;
+          c.interpenetrates = c.interpenetrates || q.interpenetrates;
+        }
+        return c;
+      };
+      MeshContact c = contact(leaf);
+      if (c.interpenetrates && !spec.separate_leaves) {
+        ++plant.leaves_crossing;
+      } else if (c.interpenetrates) {
+        constexpr double kStepDeg = 5.0, kMaxTurnDeg = 90.0;  // ours
+        std::optional<std::pair<LeafModel, std::size_t>> fewest;
+        bool cleared = false;
+        for (double turn = kStepDeg; turn <= kMaxTurnDeg + 1e-9 && !cleared; turn += kStepDeg)
+          for (double sign : {1.0, -1.0}) {
+            LeafModel tried = leaf_at(at.azimuth_deg + sign * turn);
+            const MeshContact ct = contact(tried);
+            if (!ct.interpenetrates) {
+              leaf = std::move(tried);
+              cleared = true;
+              break;
+            }
+            if (!fewest || ct.crossing_faces < fewest->second) fewest.emplace(std::move(tried), ct.crossing_faces);
+          }
+        if (!cleared) {
+          ++plant.leaves_crossing;
+          if (fewest && fewest->second < c.crossing_faces) leaf = std::move(fewest->first);
+        }
+        if (cleared || (fewest && fewest->second < c.crossing_faces)) ++plant.leaves_turned;
+      }
     }
+    placed_blades.add(leaf.blade);
+    if (leaf.petiole) placed_petioles.add(*leaf.petiole);
+    plant.leaves.push_back(std::move(leaf));
   }
   for (std::size_t i = 0; i < plant.leaves.size(); ++i) {
     const auto& m = plant.leaves[i];
@@ -170,6 +219,7 @@ std::optional<PlantKind> find_plant_kind(std::string_view name) noexcept {
 PlantSpec random_plant_spec(const PlantDraw& draw, Rng& rng) {
   PlantSpec p;
   p.seed = rng.below(std::numeric_limits<std::uint64_t>::max());
+  p.separate_leaves = draw.separate_leaves;
   LeafRanges ranges;
   int leaves = 0;
   std::vector<double> heights_fraction;  // insertion heights as a fraction of the stem

@@ -61,6 +61,14 @@ struct PlantSpec {
   bool backdrop = true;                   // a black wall and floor fixed in the lab (lettuce-kinect 2.1)
   double stem_axes_height = 0.02;         // m above the stem base, for the stem axes truth
   std::uint64_t seed = 1;                 // soil unevenness
+  // Real leaves touch but never pass through one another (leaf_contact.hpp).
+  // On: build_plant turns a leaf whose blade or petiole crosses an earlier
+  // leaf (or comes closer to its blade than the blade's thickness) about the
+  // stem, 5 degrees at a time alternately either way up to 90 degrees (ours),
+  // and keeps the first azimuth that clears; a leaf that clears nowhere keeps
+  // the azimuth with the fewest crossing faces. Off: leaves stand where
+  // they were drawn, crossing or not.
+  bool separate_leaves = false;
 };
 
 struct PlantModel {
@@ -69,6 +77,12 @@ struct PlantModel {
   StemSpec stem;
   std::optional<PotSpec> pot;
   std::map<Trait, double> truth;  // the plant traits above
+  // Leaves turned from their drawn azimuth (PlantSpec::separate_leaves on),
+  // and leaves whose blade or petiole crosses (or lies inside) an earlier
+  // leaf's: with separate_leaves off every such leaf, on those no turn
+  // cleared.
+  int leaves_turned = 0;
+  int leaves_crossing = 0;
 };
 
 // Throws tb::Error (Usage) naming the field on an inconsistent spec.
@@ -100,6 +114,7 @@ struct PlantDraw {
   // Lettuce only: the outer leaf's length at day 28 and at day 71, m,
   // linear in between (ours); inner leaves are shorter (plant.cpp).
   LeafRange outer_leaf_length{0.06, 0.16};
+  bool separate_leaves = false;  // PlantSpec::separate_leaves
 };
 [[nodiscard]] PlantSpec random_plant_spec(const PlantDraw& draw, Rng& rng);
 

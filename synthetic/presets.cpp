@@ -137,6 +137,7 @@ SyntheticSample make_sample(const Preset& preset, int index, std::uint64_t seed,
     draw.kind = preset.architecture;
     draw.leaf_ranges = &preset.leaf;
     draw.outer_leaf_length = preset.outer_leaf_length;
+    draw.separate_leaves = preset.separate_leaves;
     const auto cycle = static_cast<std::size_t>(index);
     s.group = preset.group;
     if (!preset.leaf_counts.empty()) {

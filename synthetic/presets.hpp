@@ -47,6 +47,7 @@ struct Preset {
   std::vector<int> leaf_counts;
   std::vector<int> days;
   LeafRange outer_leaf_length{0.06, 0.16};  // lettuce only: PlantDraw::outer_leaf_length
+  bool separate_leaves = false;  // PlantSpec::separate_leaves: turn leaves that cross an earlier one
   // Single leaves: a leaf whose blade faces the camera by more than this is
   // drawn again (eggplant-lw 2.1 selected unoccluded leaves).
   double face_camera_within_deg = 60.0;

@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "harness/commands/commands.hpp"
 #include "synthetic/crop_file.hpp"
+#include "synthetic/presets.hpp"
 
 namespace tb {
 
@@ -27,6 +28,13 @@ int synth_command(const SynthArgs& a) {
              "{} points, {:.1f} s\nwrote {}/manifest.csv\n",
              so.crop ? a.crop : so.preset, r.samples, r.plant_rows, r.leaf_rows, r.leaves_unseen, so.min_leaf_points, r.points,
              r.seconds, a.out);
+  if (r.plant_rows > 0 && (r.leaves_turned > 0 || r.leaves_crossing > 0)) {
+    const bool separating = so.crop ? so.crop->separate_leaves : find_preset(so.preset).separate_leaves;
+    fmt::print("{} leaves turned about the stem so as not to cross an earlier leaf; {} leaves cross an earlier "
+               "leaf{}\n",
+               r.leaves_turned, r.leaves_crossing,
+               separating ? " at every azimuth tried" : " (plant.separate_leaves off: leaves stand as drawn)");
+  }
   return 0;
 }
 

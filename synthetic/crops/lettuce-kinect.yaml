@@ -13,6 +13,7 @@ plant:  # the plant's architecture (level plant)
   leaf_counts: []                     # leaves of sample i: entry i mod the list's length; [] draws the architecture's own range; list of integers in [1, 200] leaves; only for level plant; source: mvs-ornamentals III-C (23 / 21 and 10 / 8 leaves); [] ours
   days: [28, 35, 42, 49, 56, 63, 70]  # days after sowing of sample i: entry i mod the list's length; non-empty list of integers in [28, 71] days; only for plant.architecture lettuce; source: lettuce-kinect 2.7
   outer_leaf_length_m: [0.06, 0.16]   # the outer leaf's length at day 28 and at day 71, linear in between; inner leaves shorter; [min, max] with min <= max, both in (0, 0.5] m; only for plant.architecture lettuce; source: ours: typical of butter lettuce
+  separate_leaves: off                # a leaf whose blade or petiole crosses an earlier leaf is turned about the stem (5 deg steps, up to 90 deg) to the first azimuth where it only touches: real leaves lie on one another but never pass through; one of on | off; only for level plant; source: mvs-ornamentals II-F, Fig. 5 (its overlaps are all contacts); steps ours; off keeps the drawn azimuths
 leaf:  # every leaf's shape, deformation and pose
   outline: gielis                     # the outline family (synthetic/leaf_outline.hpp): Gielis superformula or maize strap; one of gielis | strap; source: per crop: leaf.source
   aspect: [0.9, 1.4]                  # L / W, the blade's length over its width; [min, max] with min <= max, both in [0.1, 100]; source: per crop: leaf.source

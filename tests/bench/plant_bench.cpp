@@ -9,16 +9,25 @@
 
 namespace {
 
-void BM_build_plant(benchmark::State& state, tb::PlantKind kind, int day) {
+// separate: PlantSpec::separate_leaves (the cost of turning crossing leaves;
+// off still counts them).
+void BM_build_plant(benchmark::State& state, tb::PlantKind kind, int day, bool separate) {
   tb::Rng rng(11);
-  const auto spec = tb::random_plant_spec({kind, day, 0}, rng);
+  tb::PlantDraw draw{kind, day, 0};
+  draw.separate_leaves = separate;
+  const auto spec = tb::random_plant_spec(draw, rng);
   std::size_t triangles = 0;
+  int turned = 0, crossing = 0;
   for (auto _ : state) {
     auto plant = tb::build_plant(spec);
     triangles = plant.scene.mesh.faces.size();
+    turned = plant.leaves_turned;
+    crossing = plant.leaves_crossing;
     benchmark::DoNotOptimize(plant.truth);
   }
   state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["leaves_turned"] = turned;
+  state.counters["leaves_crossing"] = crossing;
 }
 
 void BM_projected_union(benchmark::State& state) {
@@ -37,8 +46,9 @@ void BM_preset_sample(benchmark::State& state, const char* preset) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_build_plant, maize_v3, tb::PlantKind::Maize, 50)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_build_plant, lettuce_day71, tb::PlantKind::Lettuce, 71)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_build_plant, maranta, tb::PlantKind::Maranta, 50)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_build_plant, maize_v3, tb::PlantKind::Maize, 50, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_build_plant, lettuce_day71, tb::PlantKind::Lettuce, 71, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_build_plant, maranta, tb::PlantKind::Maranta, 50, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_build_plant, maranta_separated, tb::PlantKind::Maranta, 50, true)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_projected_union)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_preset_sample, lettuce_kinect, "lettuce-kinect")->Unit(benchmark::kMillisecond)->Iterations(7);

@@ -1,5 +1,6 @@
-// Crop files (synthetic/crop_file.hpp): the six presets still write the
-// datasets they wrote as C++ tables, byte for byte; every file loads and
+// Crop files (synthetic/crop_file.hpp): the six presets write the recorded
+// datasets byte for byte (those of the C++ tables they replaced, apart from
+// the one recorded change the hash file's header names); every file loads and
 // `crop show` re-parses to the same preset; bad files are refused naming
 // file, line, key and valid range; an edited copy changes what is drawn;
 // the CLI's exit codes.
@@ -88,7 +89,7 @@ std::map<std::string, std::string> hashes_of(const fs::path& dir, const std::str
   return out;
 }
 
-TEST(CropFile, PresetsWriteTheDatasetsTheyWroteAsCppTables) {
+TEST(CropFile, PresetsWriteTheirRecordedDatasets) {
   const auto recorded = recorded_hashes();
   ASSERT_EQ(recorded.size(), 497u);
   test::TempDir dir;
@@ -116,7 +117,7 @@ TEST(CropFile, PresetsWriteTheDatasetsTheyWroteAsCppTables) {
         ADD_FAILURE() << path << " was not written";
         continue;
       }
-      EXPECT_EQ(it->second, recorded.at(path)) << path << " differs from the C++ tables' output";
+      EXPECT_EQ(it->second, recorded.at(path)) << path << " differs from the recorded output";
       ++compared;
     }
   }
