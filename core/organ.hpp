@@ -19,5 +19,7 @@ constexpr int stem = 1;
 constexpr int leaf(int index) { return 1 + index; }
 constexpr bool is_leaf(int label) { return label >= 2; }
 constexpr int leaf_index(int label) { return label - 1; }
+// Stem, leaves and petioles: the plant itself, not its set-up.
+constexpr bool is_plant(int label) { return label >= stem || label == petiole; }
 
 }  // namespace tb::organ

@@ -87,7 +87,8 @@
 //       sample: 1                #   with the numbers); what: leaves_found (of plant `sample`, 1-based),
 //       min: 20                  #   leaves_found_fraction (all plants' found / true), leaf_precision,
 //       source: "III-C: 21 of 23, within one"   # leaf_recall, stem_precision, stem_recall, point_rms_m
-//                                #   (the last registration step's residual); sample 0 or absent: every
+//                                #   (the last registration step's residual; plant_point_rms_m: over the
+//                                #   plant's own points); sample 0 or absent: every
 //                                #   plant must hold it (the fraction: the total); min and / or max
 //   sweeps:
 //     - name: noise
@@ -183,7 +184,8 @@ struct FitsSpec {
 // figure with its bound and where the paper gives it.
 struct TargetSpec {
   std::string what;    // leaves_found | leaves_found_fraction | leaf_precision | leaf_recall | stem_precision |
-                       // stem_recall | point_rms_m
+                       // stem_recall | point_rms_m |
+                       // plant_point_rms_m (the plant's own points, views with labels)
   int sample = 0;      // 1-based plant in the run's order; 0: every plant (the fraction: the total)
   std::optional<double> min, max;
   std::string source;  // the paper's figure the bound derives from

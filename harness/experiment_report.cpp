@@ -171,10 +171,11 @@ namespace {
 // A plant's value of a target's figure; NaN when the plant was not scored
 // (stopped, or no segmentation / registration step).
 double plant_value(const PipelineResult& r, const PlantRecord& p, const std::string& what) {
-  if (what == "point_rms_m") {
+  if (what == "point_rms_m" || what == "plant_point_rms_m") {
+    const std::string key = what == "point_rms_m" ? "point_rms" : "plant_point_rms";
     double v = kNan;  // the plant's last registration step
     for (const auto& s : r.stages)
-      if (s.plant_id == p.plant_id && s.ok && s.report.values.contains("point_rms")) v = s.report.values.at("point_rms");
+      if (s.plant_id == p.plant_id && s.ok && s.report.values.contains(key)) v = s.report.values.at(key);
     return v;
   }
   if (!p.segmentation) return kNan;
@@ -194,12 +195,13 @@ bool within(double v, const TargetSpec& t) {
 std::string shown(double v, const std::string& what) {
   if (!std::isfinite(v)) return "not scored";
   if (what == "leaves_found") return format_fixed(v, 0);
-  if (what == "point_rms_m") return format_fixed(v * 1e3, 1) + " mm";
+  if (what == "point_rms_m" || what == "plant_point_rms_m") return format_fixed(v * 1e3, 1) + " mm";
   return format_fixed(v, 3);
 }
 
 std::string bound(const TargetSpec& t) {
-  const auto b = [&](double v) { return t.what == "point_rms_m" ? format_fixed(v * 1e3, 1) + " mm" : num(v); };
+  const bool mm = t.what == "point_rms_m" || t.what == "plant_point_rms_m";
+  const auto b = [&](double v) { return mm ? format_fixed(v * 1e3, 1) + " mm" : num(v); };
   std::string s;
   if (t.min) s += ">= " + b(*t.min);
   if (t.max) s += std::string(s.empty() ? "" : ", ") + "<= " + b(*t.max);
@@ -298,14 +300,15 @@ std::string registration_table(const PipelineResult& r) {
     if (md.empty())
       md = "\n## Registration residual against the true poses (per plant; before → after where the step refines)\n\n"
            "| plant | step | views | rotation RMS ° | rotation max ° | translation RMS mm | translation max mm | "
-           "point RMS mm |\n| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
-    md += fmt::format("| {} | {} {} | {} | {} | {} | {} | {} | {} |\n", s.plant_id, s.step + 1, s.stage,
+           "point RMS mm | plant points' RMS mm |\n| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    md += fmt::format("| {} | {} {} | {} | {} | {} | {} | {} | {} | {} |\n", s.plant_id, s.step + 1, s.stage,
                       format_fixed(value(s, "views"), 0),
                       pair(value(s, "rotation_rms_deg_before"), value(s, "rotation_rms_deg"), 1.0, 3),
                       pair(value(s, "rotation_max_deg_before"), value(s, "rotation_max_deg"), 1.0, 3),
                       pair(value(s, "translation_rms_before"), value(s, "translation_rms"), 1e3, 2),
                       pair(value(s, "translation_max_before"), value(s, "translation_max"), 1e3, 2),
-                      pair(value(s, "point_rms_before"), value(s, "point_rms"), 1e3, 2));
+                      pair(value(s, "point_rms_before"), value(s, "point_rms"), 1e3, 2),
+                      pair(value(s, "plant_point_rms_before"), value(s, "plant_point_rms"), 1e3, 2));
   }
   return md;
 }

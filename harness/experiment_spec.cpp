@@ -200,7 +200,8 @@ TargetSpec read_target(const ExperimentSpec& e, const Value& t) {
   TargetSpec s;
   s.what = t.get<std::string>("what", "");
   static const std::set<std::string> known = {"leaves_found",  "leaves_found_fraction", "leaf_precision", "leaf_recall",
-                                              "stem_precision", "stem_recall",          "point_rms_m"};
+                                              "stem_precision", "stem_recall",          "point_rms_m",
+                                              "plant_point_rms_m"};
   if (!known.contains(s.what))
     t.fail_at("what", fmt::format("'{}' (known: {})", s.what, fmt::join(known, ", ")));
   s.sample = t.get<int>("sample", 0);

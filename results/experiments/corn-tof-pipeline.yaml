@@ -64,6 +64,10 @@ sweeps:
 targets:
   - {what: leaves_found_fraction, min: 1.0, source: "Tables 1-2: every leaf of the five plants measured"}
   - {what: point_rms_m, max: 0.0134, source: "ours: ICP ends below the rough alignment's 13.4-14.6 mm (the paper prints no residual)"}
+  # The plant's own points: Table 1's stem axes are within 0.1-2.0 mm of the caliper (mean 0.84 mm over the
+  # ten); views misregistered by e smear the merged cross-section by about e, so the paper's registration held
+  # the plant to about 1 mm (our derivation; the paper prints no residual).
+  - {what: plant_point_rms_m, max: 0.001, source: "ours, from Table 1: stem axes within 0.84 mm (mean) of the caliper"}
 # Tables 1 and 2 row by row: the paper's plants and leaves, ours beside.
 rows:
   - file: corn-tof_table1_stem.csv

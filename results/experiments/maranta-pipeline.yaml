@@ -38,6 +38,10 @@ targets:
 sweeps:
   - {name: don_spacing, parameter: option, method: seg.stem_don, option: spacing, values: [0, 0.0015, 0.002, 0.003], metric: mape}
   - {name: don_threshold, parameter: option, method: seg.stem_don, option: threshold, values: [0.03, 0.06, 0.09, 0.12, 0.18], metric: mape}
+  # The region growing's thresholds are ours (the paper prints none, II-F): how the
+  # leaves found move with them, since noise fragments large bent leaves.
+  - {name: rg_smoothness, parameter: option, method: seg.region_growing, option: smoothness_deg, values: [5, 10, 15, 20, 30], metric: mape}
+  - {name: rg_curvature, parameter: option, method: seg.region_growing, option: curvature_threshold, values: [0.02, 0.05, 0.1, 0.2], metric: mape}
 # Tables II and III leaf by leaf: the paper's leaves (this species' rows),
 # ours beside them (matched leaves).
 rows:

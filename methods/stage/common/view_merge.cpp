@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/organ.hpp"
 #include "methods/stage/common/point_to_point_icp.hpp"
 
 namespace tb {
@@ -38,7 +39,9 @@ std::optional<RegistrationResidual> registration_residual(const std::vector<Scan
     if (!v.true_pose) return std::nullopt;
   RegistrationResidual r;
   r.views = views.size();
-  double rot2 = 0.0, tr2 = 0.0, pt2 = 0.0;
+  double rot2 = 0.0, tr2 = 0.0, pt2 = 0.0, plant2 = 0.0;
+  bool labelled = true;
+  for (const auto& v : views) labelled = labelled && v.cloud.has_labels();
   for (std::size_t i = 0; i < views.size(); ++i) {
     const auto& truth = *views[i].true_pose;
     const double a = rotation_angle_deg(truth.linear().transpose() * poses[i].linear());
@@ -46,17 +49,22 @@ std::optional<RegistrationResidual> registration_residual(const std::vector<Scan
     rot2 += a * a, tr2 += t * t;
     r.rotation_max_deg = std::max(r.rotation_max_deg, a);
     r.translation_max = std::max(r.translation_max, t);
-    for (const auto& p : views[i].cloud.points) {
+    const auto& cloud = views[i].cloud;
+    for (std::size_t k = 0; k < cloud.size(); ++k) {
+      const Vec3& p = cloud.points[k];
       const Vec3 used = poses[i] * p;
       if (!region.contains(used)) continue;
-      pt2 += (used - truth * p).squaredNorm();
+      const double d2 = (used - truth * p).squaredNorm();
+      pt2 += d2;
       ++r.points;
+      if (labelled && organ::is_plant(cloud.labels[k])) plant2 += d2, ++r.plant_points;
     }
   }
   const auto n = static_cast<double>(views.size());
   r.rotation_rms_deg = std::sqrt(rot2 / n);
   r.translation_rms = std::sqrt(tr2 / n);
   r.point_rms = r.points ? std::sqrt(pt2 / static_cast<double>(r.points)) : 0.0;
+  if (r.plant_points) r.plant_point_rms = std::sqrt(plant2 / static_cast<double>(r.plant_points));
   return r;
 }
 
@@ -110,11 +118,15 @@ void put_residual(StageReport& report, const RegistrationResidual& r, const std:
   v["translation_rms" + suffix] = r.translation_rms;
   v["translation_max" + suffix] = r.translation_max;
   v["point_rms" + suffix] = r.point_rms;
+  if (r.plant_point_rms) v["plant_point_rms" + suffix] = *r.plant_point_rms;
 }
 
 std::string residual_text(const RegistrationResidual& r) {
-  return fmt::format("rotation RMS {:.4f} deg (max {:.4f}), translation RMS {:.5f} m (max {:.5f}), point RMS {:.5f} m",
-                     r.rotation_rms_deg, r.rotation_max_deg, r.translation_rms, r.translation_max, r.point_rms);
+  std::string s =
+      fmt::format("rotation RMS {:.4f} deg (max {:.4f}), translation RMS {:.5f} m (max {:.5f}), point RMS {:.5f} m",
+                  r.rotation_rms_deg, r.rotation_max_deg, r.translation_rms, r.translation_max, r.point_rms);
+  if (r.plant_point_rms) s += fmt::format(" (plant points {:.5f} m)", *r.plant_point_rms);
+  return s;
 }
 
 void report_residuals(const std::vector<ScanView>& views, const std::vector<Eigen::Isometry3d>& before,

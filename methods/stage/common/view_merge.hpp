@@ -60,6 +60,11 @@ struct RegistrationResidual {
   double translation_rms = 0.0, translation_max = 0.0;    // m, lower is better
   double point_rms = 0.0;                                 // m, over the merged points
   std::size_t points = 0;                                 // merged points the point RMS is over
+  // The same over the plant's own points (organ::is_plant: stem, leaves,
+  // petioles), when the views carry labels: the walls, floor and pot, far
+  // from the axis or a large share of the points, weigh on point_rms.
+  std::optional<double> plant_point_rms;                  // m
+  std::size_t plant_points = 0;
 };
 
 // The residual of `poses` (one per view) against the views' true poses;

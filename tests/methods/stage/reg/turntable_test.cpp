@@ -29,7 +29,8 @@ TEST(StageRegistration, ExactPosesMergeExactlyWithZeroResidual) {
   EXPECT_EQ(s.cloud.size(), total);
   EXPECT_EQ(r.values.at("views"), 8.0);
   EXPECT_EQ(r.values.at("points"), static_cast<double>(total));
-  for (const char* k : {"rotation_rms_deg", "rotation_max_deg", "translation_rms", "translation_max", "point_rms"})
+  for (const char* k :
+       {"rotation_rms_deg", "rotation_max_deg", "translation_rms", "translation_max", "point_rms", "plant_point_rms"})
     EXPECT_EQ(r.values.at(k), 0.0) << k;
   // Labels travel with the points: view 0's first point is the merge's first.
   ASSERT_TRUE(s.cloud.has_labels());
@@ -51,6 +52,20 @@ TEST(StageRegistration, TurntableKeepsThePerturbationAndReportsItExactly) {
   for (const auto& v : s.views)
     for (const auto& p : v.cloud.points) sum += (v.reported_pose * p - *v.true_pose * p).squaredNorm(), ++n;
   EXPECT_NEAR(r.values.at("point_rms"), std::sqrt(sum / static_cast<double>(n)), 1e-12);
+  // The plant's own points (the stem and leaf boxes, not the pot box) alone.
+  double plant_sum = 0.0;
+  std::size_t plant_n = 0, pot_n = 0;
+  for (const auto& v : s.views)
+    for (std::size_t k = 0; k < v.cloud.size(); ++k) {
+      const Vec3& p = v.cloud.points[k];
+      if (v.cloud.labels[k] == organ::pot) ++pot_n;
+      if (v.cloud.labels[k] != organ::stem && !organ::is_leaf(v.cloud.labels[k])) continue;
+      plant_sum += (v.reported_pose * p - *v.true_pose * p).squaredNorm(), ++plant_n;
+    }
+  ASSERT_GT(plant_n, 0u);
+  ASSERT_GT(pot_n, 0u);
+  EXPECT_NEAR(r.values.at("plant_point_rms"), std::sqrt(plant_sum / static_cast<double>(plant_n)), 1e-12);
+  EXPECT_NE(r.values.at("plant_point_rms"), r.values.at("point_rms"));
   // About 1 deg at ~0.9 m plus 5 mm: 10-25 mm.
   EXPECT_GT(r.values.at("point_rms"), 0.010);
   EXPECT_LT(r.values.at("point_rms"), 0.025);
