@@ -13,8 +13,10 @@
 // CSV: the one row whose cells match every key=value, its column; JSON: a
 // JSON pointer; `re:REGEX` (any file, a CSV's details cell too): the first
 // capture group of the first match of the regular expression in the file
-// (`\x7c` for a `|` inside it). An optional last field `xF` multiplies the
-// file's value (unit conversion). Paths are relative to results/; a path
+// (`\x7c` for a `|` inside it, `\x3e` for a `>`: a comment holds neither).
+// An optional last field `xF` multiplies the
+// file's value (unit conversion). Paths are relative to results/ (`../`
+// reaches the repository, e.g. the benchmark times its README records); a path
 // `paper:FILE` is one of the papers' tables, found through
 // $TRAITBENCH_PAPER_TABLES or ../shared/paper-tables (tests/support/
 // shared_data.hpp); where that folder is absent the paper references are
@@ -27,7 +29,8 @@
 // the token of each. The rule:
 //
 // - The texts: every .md under results/ except the generated ones
-//   (report.md, and select.md / twin.md that `traitbench twin` writes).
+//   (report.md, and the select.md / twin.md that `traitbench select` and
+//   `traitbench twin` write).
 // - The prose is the text outside fenced and indented code blocks (an
 //   indented block follows a blank line and no list item), inline code spans
 //   (which may run over lines, not over a blank line),
@@ -58,6 +61,8 @@
 //   its top and carries `<!-- noref-file: REASON -->` (the two ABLATION.md
 //   files: their numbers come from /tmp runs, as their first paragraph
 //   says); its references, if any, are still checked.
+// - A text not yet converted is on kPending below with its count of
+//   unreferenced numbers, which may only fall.
 #include <gtest/gtest.h>
 
 #include <algorithm>
