@@ -3,7 +3,8 @@
 # 17, point 5): the standard suite's baselines, every experiment file of
 # results/experiments/, the real-data runs (maize-polycam, its segmentation
 # at three DoN thresholds, the sorghum Kinect v2 frames through corn-kinect's
-# pipeline) and the maize sim-to-real check. Each report records the commit
+# pipeline and through `traitbench register` in each pose configuration its
+# README reports) and the maize sim-to-real check. Each report records the commit
 # it was made from and whether the tree was clean; tests/results/
 # committed_reports_test.cpp fails on a committed report that names an
 # uncommitted tree. So this script refuses to start on a dirty tree, and
@@ -68,11 +69,63 @@ segmentation() {
 step maize-polycam-segmentation segmentation
 
 scripts/sorghum_kinect2_dataset.sh "$root" "$tmp/sorghum" >/dev/null
-step sorghum-kinect2 "$tb" run --pipeline corn-kinect --dataset "$tmp/sorghum" --out "$stage/sorghum-kinect2/pipeline" \
-  --bootstrap 0 \
-  --set filter.box:z_min=0.2 --set filter.box:z_max=0.85 --set filter.box:x_min=-0.35 --set filter.box:x_max=0.35 \
-  --set filter.box:y_min=-0.35 --set filter.box:y_max=0.35 \
-  --set reg.icp:crop_radius=0.35 --set reg.icp:crop_z_min=0.005 --set reg.icp:crop_z_max=0.85
+# The sorghum frames: corn-kinect's pipeline, then `traitbench register` on
+# each pose configuration results/sorghum-kinect2/README.md reports, its
+# printed output in register/NAME.txt (first line: the views and the
+# command). The views folders and clouds stay in $tmp; the commands run from
+# $tmp with relative paths, so that the printed text names no temporary
+# folder (the pictures: results/sorghum-kinect2/*.png, i.e. the staging copy).
+sorghum_guess_point="-0.0655 0.5819 1.1883" sorghum_guess_dir="-0.0041 -0.9384 -0.3454"  # the first-guess axis
+sorghum_icp=(--icp --set reg.icp.sequential=false --set reg.icp.crop_radius=0.35 --set reg.icp.crop_z_min=0.005
+  --set reg.icp.crop_z_max=0.85)
+sorghum_views() {  # sorghum_views NAME [VAR=VALUE...]: a views folder by scripts/sorghum_kinect2_dataset.sh
+  local name=$1
+  shift
+  env "$@" scripts/sorghum_kinect2_dataset.sh "$root" "$tmp/sorghum-register/$name" >/dev/null
+  local a text=""
+  for a; do
+    [[ $a == *" "* ]] && a="${a%%=*}=\"${a#*=}\""
+    text+="$a "
+  done
+  sorghum_env[$name]=$text
+}
+sorghum_register() {  # sorghum_register NAME VIEWS ARGS...: register/NAME.txt
+  local name=$1 views=$2 env
+  shift 2
+  env=${sorghum_env[$views]}
+  {
+    echo "# views: ${env}scripts/sorghum_kinect2_dataset.sh DATA_ROOT sorghum-register/$views;" \
+      "traitbench register --views sorghum-register/$views --out sorghum-register/$name.ply $*"
+    (cd "$tmp" && "$tb" register --views "sorghum-register/$views" --out "sorghum-register/$name.ply" "$@")
+  } > "$stage/sorghum-kinect2/register/$name.txt"
+}
+sorghum() {
+  "$tb" run --pipeline corn-kinect --dataset "$tmp/sorghum" --out "$stage/sorghum-kinect2/pipeline" --bootstrap 0 \
+    --set filter.box:z_min=0.2 --set filter.box:z_max=0.85 --set filter.box:x_min=-0.35 --set filter.box:x_max=0.35 \
+    --set filter.box:y_min=-0.35 --set filter.box:y_max=0.35 \
+    --set reg.icp:crop_radius=0.35 --set reg.icp:crop_z_min=0.005 --set reg.icp:crop_z_max=0.85
+  declare -gA sorghum_env=()
+  mkdir -p "$stage/sorghum-kinect2/register"
+  local guess=(AXIS_POINT="$sorghum_guess_point" AXIS_DIR="$sorghum_guess_dir")
+  sorghum_views sorghum-kinect2                      # the script's defaults: 32.17 deg steps, estimated axis
+  sorghum_views nominal STEP=-30 "${guess[@]}"       # the data README's 30 deg, the first-guess axis
+  sorghum_views step_guess_axis "${guess[@]}"        # 32.17 deg, the first-guess axis
+  sorghum_views nominal_estimated_axis STEP=-30      # 30 deg, the estimated axis
+  sorghum_views nominal_fx355 FX=355 FY=355 STEP=-30 "${guess[@]}"
+  sorghum_views nominal_fx375 FX=375 FY=375 STEP=-30 "${guess[@]}"
+  sorghum_register registered sorghum-kinect2 "${sorghum_icp[@]}" --picture results/sorghum-kinect2/registered.png
+  sorghum_register nominal_turntable_only nominal --set reg.turntable.crop_radius=0.35 \
+    --set reg.turntable.crop_z_min=0.005 --set reg.turntable.crop_z_max=0.85 \
+    --picture results/sorghum-kinect2/nominal_turntable_only.png
+  sorghum_register nominal_icp nominal "${sorghum_icp[@]}"
+  sorghum_register nominal_estimated_axis nominal_estimated_axis
+  sorghum_register axis_from_nominal nominal --axis                   # the axis estimate from the first guess
+  sorghum_register axis_from_guess step_guess_axis --axis             # the axis scripts/sorghum_kinect2_dataset.sh holds
+  sorghum_register axis_fixed_point sorghum-kinect2 --axis            # again from its own estimate
+  sorghum_register axis_from_nominal_fx355 nominal_fx355 --axis
+  sorghum_register axis_from_nominal_fx375 nominal_fx375 --axis
+}
+step sorghum-kinect2 sorghum
 
 step maize-sim-to-real scripts/maize_sim_to_real.sh "$tb" "$root" "$stage/maize-sim-to-real"
 

@@ -15,6 +15,7 @@
 #   intrinsics: not stored with the frames; the Kinect v2's usual factory
 #       values fx = fy = 365 px, cx = 256, cy = 212 (../shared/data/real/README.md),
 #       principal point in integral pixel coordinates (pixel_offset 0).
+#       FX=... FY=... override the focal lengths.
 #   table angle: frame k (the number after the last '_') at k * STEP deg.
 #       The data's README gives 30 deg steps; the frames themselves show
 #       the table turning clockwise seen from above (views.csv counts
@@ -31,7 +32,7 @@ out=${2:?usage: sorghum_kinect2_dataset.sh DATA_ROOT OUT_DIR}
 src=$(cd "$root/real/sorghum-kinect2-depth" && pwd) || {
   echo "sorghum_kinect2_dataset: no real/sorghum-kinect2-depth under $root" >&2; exit 1; }
 STEP=${STEP:--32.17}
-FX=365 FY=365 CX=256 CY=212
+FX=${FX:-365} FY=${FY:-365} CX=256 CY=212  # FX and FY override (the README's 355 and 375 px comparison)
 # The turntable axis as reg.turntable_axis estimated it (traitbench register
 # --axis) from a first guess: the floor plane's normal (RANSAC plane of
 # frame 0, -0.0041 -0.9384 -0.3454) through the centre of a circle fitted to
