@@ -61,8 +61,6 @@
 //   its top and carries `<!-- noref-file: REASON -->` (the two ABLATION.md
 //   files: their numbers come from /tmp runs, as their first paragraph
 //   says); its references, if any, are still checked.
-// - A text not yet converted is on kPending below with its count of
-//   unreferenced numbers, which may only fall.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -390,27 +388,10 @@ const std::regex& marker_pattern() {
   return marker;
 }
 
-// Texts not yet converted (issue 17, point 1, still open), each with its
-// count of unreferenced numbers. The count may only fall: a new
-// unreferenced number in one of them fails the test as anywhere else, and
-// a text that loses one must lower its count here (down to its removal).
-struct Pending {
-  const char* file;
-  std::size_t unreferenced;
-};
-constexpr Pending kPending[] = {
-    // Its registration figures (intrinsics, axis, step, the consecutive-view
-    // RMS table, the result table) are `traitbench register`'s output on
-    // the real frames outside the repository; that output is not
-    // committed, so they have no file to point to yet.
-    {"sorghum-kinect2/README.md", 126},
-};
-
 TEST(Claims, EveryNumberInTheProseIsReferenced) {
   const fs::path results = fs::path(tb::test::source_dir()) / "results";
   std::vector<std::string> problems;
   std::size_t numbers = 0, referenced = 0, exempted = 0;
-  std::vector<std::string> seen_pending;
   for (const auto& path : findings_texts(results)) {
     const std::string text = read_all(path);
     const std::string rel = fs::relative(path, results).generic_string();
@@ -432,27 +413,8 @@ TEST(Claims, EveryNumberInTheProseIsReferenced) {
       const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(t.begin), '\n');
       offending.push_back(rel + ":" + std::to_string(line) + ": " + text.substr(t.begin, t.end - t.begin));
     }
-    const Pending* pending = nullptr;
-    for (const auto& p : kPending)
-      if (rel == p.file) pending = &p;
-    if (pending) {
-      seen_pending.push_back(rel);
-      if (offending.size() > pending->unreferenced) {
-        problems.push_back(rel + ": " + std::to_string(offending.size()) + " unreferenced numbers, more than the " +
-                           std::to_string(pending->unreferenced) + " it had; reference the new ones:");
-        problems.insert(problems.end(), offending.begin(), offending.end());
-      } else if (offending.size() < pending->unreferenced) {
-        problems.push_back(rel + ": " + std::to_string(offending.size()) +
-                           " unreferenced numbers, fewer than the pending list's " +
-                           std::to_string(pending->unreferenced) + ": lower its count (or remove it at 0)");
-      }
-      continue;
-    }
     problems.insert(problems.end(), offending.begin(), offending.end());
   }
-  for (const auto& p : kPending)
-    if (std::find(seen_pending.begin(), seen_pending.end(), p.file) == seen_pending.end())
-      problems.push_back(std::string(p.file) + ": on the pending list but not a findings text under results/");
   EXPECT_GT(referenced, 0u);
   std::string all;
   for (const auto& p : problems) all += "\n  " + p;
