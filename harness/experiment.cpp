@@ -28,7 +28,8 @@ using internal::Configured;
 using internal::SweepCurves;
 
 // What an experiment writes into its folder (the folder rule's entries).
-constexpr std::array<const char*, 5> kExperimentEntries = {"journal.jsonl", "report.md", "data", "run", "sweeps"};
+constexpr std::array<const char*, 6> kExperimentEntries = {"journal.jsonl", "report.md", "data", "run", "sweeps",
+                                                           "reference_truth.csv"};
 
 // DIR/journal.jsonl under the folder rule (experiment.hpp, "Resume").
 Journal open_experiment_journal(const fs::path& out, const json& fingerprint, bool resume, bool force) {
@@ -343,6 +344,10 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
     for (const auto& l : preprocessing_notes(main.run.methods)) md += fmt::format("- without the paper's pre-processing: {}\n", l);
   md += main.segmentation_md;
   md += main.registration_md;
+  if (!e.reference_truth.empty()) {
+    write_file_atomic(out / "reference_truth.csv", reference_truth_csv(main.run, e.reference_truth, e.seed));
+    md += internal::reference_truth_section(e, main);
+  }
 
   for (const auto& p : e.published) md += internal::published_section(e, p, main, ctx);
   for (const auto& f : e.fits) md += internal::fits_section(e, f, main, ctx);
@@ -357,6 +362,15 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
     std::string csv = fmt::format("{},method,trait,n,{},mpe\n", xname, sw.metric);
     SweepCurves measured;
     for (double value : sw.values) {
+      if (sw.parameter == "reference_scale") {
+        // The main run's estimates against the reference truth at this
+        // multiple of the error model: nothing runs again. Only the traits
+        // the protocol lists (the others do not move).
+        RunResult scored = with_reference_truth(main.run, e.reference_truth, e.seed, value);
+        std::erase_if(scored.rows, [&](const ResultRow& r) { return !e.reference_truth.contains(r.trait); });
+        add_points(sw, value, point_summary(e, scored), csv, measured);
+        continue;
+      }
       if (sw.parameter == "option" && !e.pipeline.empty()) {
         sweep_pipeline_option(e, sw, value, out, ctx, steps, csv, measured);
         continue;

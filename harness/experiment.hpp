@@ -8,6 +8,8 @@
 //   DIR/sweeps/<name>/   sweep.csv and plots; runs/<parameter>_<value>/ the
 //                        dataset and run of each value
 //   DIR/report.md        the experiment's report: paper beside ours, sweep plots
+//   DIR/reference_truth.csv   with reference_truth: per sample and trait the
+//                        exact and the reference value and the instrument
 //   DIR/journal.jsonl    the experiment's journal (harness/journal.hpp's
 //                        format): its fingerprint (experiment_fingerprint:
 //                        name, file hash, seed, commit) and one line per
@@ -26,7 +28,7 @@
 // seed or commit: DIR/journal.jsonl's fingerprint), or outputs with no
 // journal, is refused (tb::Error, Usage, naming what differs) unless
 // --force, which removes the experiment's entries there (journal.jsonl,
-// report.md, data, run, sweeps) first; the same experiment without --resume
+// report.md, data, run, sweeps, reference_truth.csv) first; the same experiment without --resume
 // starts again from nothing. Ctrl-C (SIGINT, SIGTERM) during a run step
 // throws ExperimentInterrupted after the step's journal is consistent; no
 // report is written from partial data.
@@ -89,6 +91,14 @@
 //       source: "III-C: 21 of 23, within one"   # leaf_recall, stem_precision, stem_recall, point_rms_m
 //                                #   (the last registration step's residual); sample 0 or absent: every
 //                                #   plant must hold it (the fraction: the total); min and / or max
+//   reference_truth:             # the paper's measuring instruments, per trait (issue 17, point 3):
+//     height_relative:           #   the exact truth through each model gives the reference truth
+//       instrument: "ruler, by hand"   # that the published tables and fits are scored against (the
+//       unit: mm                 #   exact-truth figures beside); DIR/reference_truth.csv lists both.
+//       resolution: 1            #   graduation (rounding), in `unit` (default SI; deg for angles)
+//       sd: 1                    #   reading error sd, in `unit`
+//       relative_sd: 0           #   relative error sd (fraction); bias (unit), relative_bias (fraction)
+//       source: "3.1: measured by hand with a ruler; 1 mm graduation and sd ours"
 //   sweeps:
 //     - name: noise
 //       parameter: noise_mm      # noise_mm | density_per_mm2 | keep_fraction | option
@@ -104,6 +114,10 @@
 //       option: mu
 //       values: [2.5, 5, 10]
 //       settings: {area.gpt_mesh: {mls_radius: 0}}   # over the experiment's, this sweep only
+//     - name: reference_error    # the main run's estimates (not run again) scored against the
+//       parameter: reference_scale   # reference truth with every instrument's error times
+//       values: [0, 0.5, 1, 2, 4]    # each value (0: the exact truth, 1: the protocol)
+//       metric: mape
 #pragma once
 
 #include <cstdint>
@@ -117,13 +131,14 @@
 
 #include "harness/executor.hpp"
 #include "harness/progress.hpp"
+#include "harness/reference_truth.hpp"
 #include "synthetic/presets.hpp"
 
 namespace tb {
 
 struct SweepSpec {
   std::string name;
-  std::string parameter;  // noise_mm, density_per_mm2, keep_fraction
+  std::string parameter;  // noise_mm, density_per_mm2, keep_fraction, option, reference_scale
   std::vector<double> values;
   std::optional<SensorKind> sensor;
   double noise_mm = 0.0;
@@ -206,6 +221,10 @@ struct ExperimentSpec {
   std::vector<RowsSpec> rows;
   std::vector<SweepSpec> sweeps;
   std::vector<TargetSpec> targets;
+  // The paper's measuring protocol per trait (issue 17, point 3): where set,
+  // the published tables and fits are scored against the reference truth,
+  // the exact-truth figures beside them (harness/reference_truth.hpp).
+  ReferenceProtocol reference_truth;
   std::string file_hash;  // FNV-1a 64 of the file's bytes (read_experiment): the fingerprint's
 };
 

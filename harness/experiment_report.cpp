@@ -208,6 +208,47 @@ std::string bound(const TargetSpec& t) {
 
 }  // namespace
 
+std::string reference_truth_section(const ExperimentSpec& e, const Configured& main) {
+  if (e.reference_truth.empty()) return "";
+  std::string md =
+      "\n## Reference truth (the papers' instruments)\n\n"
+      "The papers scored their methods against references measured by hand (a ruler, an inclinometer, an image of "
+      "the flattened leaf, water displacement), not against the exact value. Where this experiment lists the "
+      "paper's protocol, each trait's **reference truth** is the exact truth passed through a model of that "
+      "instrument (harness/reference_truth.hpp): reading = exact (1 + relative bias + relative sd z2) + bias + sd "
+      "z1, rounded to the resolution; z1, z2 standard normal, seeded by the experiment's seed, the sample and the "
+      "trait. The published tables and fits below score ours against it, the exact-truth figures beside. Per "
+      "sample and trait, both values: [reference_truth.csv](reference_truth.csv). The last three columns: the "
+      "reference minus the exact truth over this run's samples.\n\n"
+      "| trait | instrument | resolution | sd | relative sd | bias | relative bias | source | n | mean (ref − exact) | "
+      "sd (ref − exact) | mean \\|ref − exact\\| / exact % |\n"
+      "| --- | --- | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: |\n";
+  for (const auto& [trait, m] : e.reference_truth) {
+    const auto u = display_unit(trait);
+    std::set<std::string> seen;
+    double sum = 0.0, sum2 = 0.0, rel = 0.0;
+    std::size_t n = 0, n_rel = 0;
+    for (const auto& r : main.run.rows) {
+      if (r.trait != trait || !r.truth || !seen.insert(r.sample_id).second) continue;
+      const double d = reference_value(m, *r.truth, e.seed, r.sample_id, trait) - *r.truth;
+      sum += d;
+      sum2 += d * d;
+      ++n;
+      if (*r.truth != 0.0) rel += 100.0 * std::abs(d) / std::abs(*r.truth), ++n_rel;
+    }
+    const double mean = n ? sum / static_cast<double>(n) : kNan;
+    const double sd = n > 1 ? std::sqrt(std::max(0.0, (sum2 - static_cast<double>(n) * mean * mean) /
+                                                          static_cast<double>(n - 1)))
+                            : kNan;
+    const auto in_unit = [&](double v) { return fmt::format("{} {}", num(v * u.per_si), u.name); };
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", trait_id(trait), m.instrument,
+                      in_unit(m.resolution), in_unit(m.sd), num(m.relative_sd), in_unit(m.bias), num(m.relative_bias),
+                      m.source, n, n ? in_unit(mean) : "–", n > 1 ? in_unit(sd) : "–",
+                      n_rel ? num(rel / static_cast<double>(n_rel)) : "–");
+  }
+  return md;
+}
+
 std::string targets_section(const ExperimentSpec& e, const PipelineResult& r) {
   if (e.targets.empty()) return "";
   std::string rows;
@@ -483,29 +524,63 @@ RunResult paper_selection(const RunResult& run, Trait trait, const std::map<std:
   return out;
 }
 
+// The summary rows of `run` as the experiment's report takes them.
+std::vector<SummaryRow> experiment_summary(const ExperimentSpec& e, const RunResult& run, bool by_group) {
+  BootstrapOptions bo;
+  bo.resamples = e.bootstrap;
+  bo.seed = e.seed;
+  return summarize(run, bo, by_group);
+}
+
+// `exact` scored against the reference truth (ExperimentSpec::reference_truth).
+Configured reference_configured(const ExperimentSpec& e, const Configured& exact) {
+  Configured ref;
+  ref.run = with_reference_truth(exact.run, e.reference_truth, e.seed);
+  ref.summary = experiment_summary(e, ref.run, false);
+  return ref;
+}
+
+// The summary row of (id, trait, group) in `rows`, or nullptr.
+const SummaryRow* find_summary(const std::vector<SummaryRow>& rows, const std::string& id, const std::string& trait,
+                               const std::string& group) {
+  const SummaryRow* s = nullptr;
+  for (const auto& x : rows)
+    if (x.method == id && trait_id(x.trait) == trait && x.group == group) s = &x;
+  return s;
+}
+
 // One "Against the paper" table over `main`'s rows; `selection` (when not
-// empty) names the selection of rows in its title.
+// empty) names the selection of rows in its title. With `exact` (the
+// experiment's reference_truth is set), `main` is scored against the
+// reference truth and `exact` is the same run against the exact truth,
+// whose metric and MAPE stand beside.
 std::string published_table(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
-                            const ExperimentContext& ctx, const std::string& selection) {
+                            const ExperimentContext& ctx, const std::string& selection,
+                            const Configured* exact = nullptr) {
   const CsvTable table = read_csv(ctx.paper_tables / p.file);
   if ((table.column("method") < 0 && p.methods.empty()) || table.column(p.column) < 0 ||
       (p.trait.empty() && table.column("trait") < 0))
     fail_input(fmt::format("experiment {}: {} needs columns method (or published.methods), {}{}", e.name, p.file,
                            p.column, p.trait.empty() ? ", trait (or published.trait)" : ""));
   const std::string species(find_preset(e.preset).species);
-  std::vector<SummaryRow> by_group;
+  std::vector<SummaryRow> by_group, by_group_exact;
   if (!p.group.empty()) {
-    BootstrapOptions bo;
-    bo.resamples = e.bootstrap;
-    bo.seed = e.seed;
-    by_group = summarize(main.run, bo, true);
+    by_group = experiment_summary(e, main.run, true);
+    if (exact) by_group_exact = experiment_summary(e, exact->run, true);
   }
   const auto n_table = read_n_table(p, ctx);
   const auto paper_n = [&](const std::vector<std::string>& row) {
     return published_paper_n(table, row, n_table ? &*n_table : nullptr);
   };
-  std::string md = fmt::format("\n## Against the paper ({}, `{}`){}\n\n", p.file, p.metric,
-                               selection.empty() ? "" : ", " + selection);
+  std::string md = fmt::format("\n## Against the paper ({}, `{}`){}{}\n\n", p.file, p.metric,
+                               selection.empty() ? "" : ", " + selection,
+                               exact ? ", against the reference truth (the exact truth beside)" : "");
+  if (exact)
+    md += fmt::format("Ours is scored twice. **vs reference**: our estimates against the reference truth, the exact "
+                      "truth passed through the models of the paper's instruments in section \"Reference truth\" "
+                      "(like-for-like with the paper's figure, whose reference was measured by hand); every column "
+                      "without \"exact\" is against it. **vs exact**: the same estimates against the exact "
+                      "synthetic truth.\n\n");
   if (!p.group.empty()) md += "Per group of samples (the paper's samples are our groups; its leaves are not ours, so "
                               "only the group figures compare).\n\n";
   md += fmt::format("n: the items each side's figure averages (ours: scored rows, of the true items there were). A row "
@@ -513,9 +588,16 @@ std::string published_table(const ExperimentSpec& e, const PublishedSpec& p, con
                     "its figures are not printed beside the paper's.{}\n\n",
                     kMinComparable,
                     p.n_from.empty() ? "" : fmt::format(" The paper's n: its rows in `{}` for the same item.", p.n_from));
-  md += fmt::format("| method | trait |{} published {} | ours {} [95 % CI] | r2_identity | MAPE % | RMSE | bias | n (paper / ours) |\n"
-                    "| --- | --- |{} ---: | ---: | ---: | ---: | ---: | ---: | --- |\n",
-                    p.group.empty() ? "" : " group |", p.metric, p.metric, p.group.empty() ? "" : " --- |");
+  if (exact)
+    md += fmt::format("| method | trait |{} published {} | ours {} vs reference [95 % CI] | ours {} vs exact | "
+                      "r2_identity | MAPE % | MAPE % vs exact | RMSE | bias | n (paper / ours) |\n"
+                      "| --- | --- |{} ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n",
+                      p.group.empty() ? "" : " group |", p.metric, p.metric, p.metric, p.group.empty() ? "" : " --- |");
+  else
+    md += fmt::format("| method | trait |{} published {} | ours {} [95 % CI] | r2_identity | MAPE % | RMSE | bias | n (paper / ours) |\n"
+                      "| --- | --- |{} ---: | ---: | ---: | ---: | ---: | ---: | --- |\n",
+                      p.group.empty() ? "" : " group |", p.metric, p.metric, p.group.empty() ? "" : " --- |");
+  const std::string blank_exact = exact ? " | |" : "";  // the exact columns of a row without figures
   std::set<std::string> shown_groups;
   for (const auto& row : table.rows) {
     if (other_species(table, row, species)) continue;
@@ -530,15 +612,14 @@ std::string published_table(const ExperimentSpec& e, const PublishedSpec& p, con
       continue;  // a trait of the paper's that this experiment does not measure
     }
     const std::string group = p.group.empty() ? std::string() : expand(p.group, table, row, p.file);
-    const auto& rows = p.group.empty() ? main.summary : by_group;
-    const SummaryRow* s = nullptr;
-    for (const auto& x : rows)
-      if (x.method == id && trait_id(x.trait) == trait && x.group == group) s = &x;
+    const SummaryRow* s = find_summary(p.group.empty() ? main.summary : by_group, id, trait, group);
+    const SummaryRow* s_exact =
+        exact ? find_summary(p.group.empty() ? exact->summary : by_group_exact, id, trait, group) : nullptr;
     const std::string gcol = p.group.empty() ? "" : fmt::format(" {} |", group);
     const std::string published = cell(table, row, p.column);
     if (!s) {
-      md += fmt::format("| `{}` | {} |{} {} | no rows (not run, or no leaf matched) | | | | | |\n", id, trait, gcol,
-                        published);
+      md += fmt::format("| `{}` | {} |{} {} | no rows (not run, or no leaf matched) |{} | | | | |\n", id, trait, gcol,
+                        published, blank_exact);
       continue;
     }
     shown_groups.insert(group);
@@ -556,12 +637,24 @@ std::string published_table(const ExperimentSpec& e, const PublishedSpec& p, con
     const std::string n_cell = fmt::format("{} / {}{}", theirs ? std::to_string(theirs) : std::string("–"), n,
                                            s->n_truth != n ? fmt::format(" (of {} true)", s->n_truth) : "");
     if (n < kMinComparable || (theirs > 0 && 2 * n < theirs)) {
-      md += fmt::format("| `{}` | {} |{} {}{} | **not comparable** (scored on {}) | | | | | {} |\n", id, trait, gcol,
-                        published, unit_note, n, n_cell);
+      md += fmt::format("| `{}` | {} |{} {}{} | **not comparable** (scored on {}) |{} | | | | {} |\n", id, trait, gcol,
+                        published, unit_note, n, blank_exact, n_cell);
       continue;
     }
     const auto u = display_unit(s->trait);
     const auto& ours = s->agreement.at(p.metric);
+    if (exact) {
+      const auto exact_cell = [&](const std::string& metric, double k, const std::string& note) {
+        return s_exact ? fmt::format("{:.4g}{}", s_exact->agreement.at(metric).value * k, note) : std::string("–");
+      };
+      md += fmt::format("| `{}` | {} |{} {}{} | {:.4g} [{:.4g}, {:.4g}]{} | {} | {:.4f} | {} | {} | {} {} | {} {} | {} |\n",
+                        id, trait, gcol, published, unit_note, ours.value * scale, ours.ci95.low * scale,
+                        ours.ci95.high * scale, unit_note, exact_cell(p.metric, scale, unit_note),
+                        s->agreement.at("r2_identity").value, num(s->agreement.at("mape").value),
+                        exact_cell("mape", 1.0, ""), num(s->agreement.at("rmse").value * u.per_si), u.name,
+                        num(s->agreement.at("bias").value * u.per_si), u.name, n_cell);
+      continue;
+    }
     md += fmt::format("| `{}` | {} |{} {}{} | {:.4g} [{:.4g}, {:.4g}]{} | {:.4f} | {} | {} {} | {} {} | {} |\n", id,
                       trait, gcol, published, unit_note, ours.value * scale, ours.ci95.low * scale,
                       ours.ci95.high * scale, unit_note, s->agreement.at("r2_identity").value,
@@ -579,7 +672,8 @@ std::string published_table(const ExperimentSpec& e, const PublishedSpec& p, con
         if (r.group == group && r.ok && r.truth && methods.count(r.method) &&
             trait_id(r.trait) == (p.trait.empty() ? trait_id(r.trait) : p.trait))
           values[r.sample_id][r.method] = row_value(r, p.metric);
-      md += fmt::format("\n### {}: {} per sample (%)\n\n| sample |", group, p.metric);
+      md += fmt::format("\n### {}: {} per sample (%){}\n\n| sample |", group, p.metric,
+                        exact ? ", against the reference truth" : "");
       for (const auto& m : methods) md += fmt::format(" `{}` |", m);
       md += "\n| --- |";
       for (std::size_t i = 0; i < methods.size(); ++i) md += " ---: |";
@@ -598,7 +692,10 @@ std::string published_table(const ExperimentSpec& e, const PublishedSpec& p, con
 
 std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
                               const ExperimentContext& ctx) {
-  std::string md = published_table(e, p, main, ctx, "");
+  // With the paper's protocol: ours against the reference truth, the exact beside.
+  const bool reference = !e.reference_truth.empty();
+  const Configured ref = reference ? reference_configured(e, main) : Configured{};
+  std::string md = reference ? published_table(e, p, ref, ctx, "", &main) : published_table(e, p, main, ctx, "");
   if (p.select_largest.empty()) return md;
   // The paper's n per group, from its rows.
   const CsvTable table = read_csv(ctx.paper_tables / p.file);
@@ -616,19 +713,24 @@ std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, c
   selected.run = paper_selection(main.run, parse_trait(p.select_largest), paper_n, kept);
   std::string counts;
   for (const auto& [g, n] : kept) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", g, n);
-  return md + published_table(e, p, selected, ctx,
-                              fmt::format("on the paper's selection: per group, its n delivered items with the largest "
-                                          "true {} ({}), as the paper measured only leaves \"large enough\"",
-                                          p.select_largest, counts.empty() ? "none" : counts));
+  const std::string title = fmt::format("on the paper's selection: per group, its n delivered items with the largest "
+                                        "true {} ({}), as the paper measured only leaves \"large enough\"",
+                                        p.select_largest, counts.empty() ? "none" : counts);
+  if (!reference) return md + published_table(e, p, selected, ctx, title);
+  // The same items (chosen by their exact truth), scored both ways.
+  return md + published_table(e, p, reference_configured(e, selected), ctx, title, &selected);
 }
 
-std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Configured& main,
-                         const ExperimentContext& ctx) {
+namespace {
+
+// One table of fitted models; `label` (when not empty) says which truth is y.
+std::string fits_table(const ExperimentSpec& e, const FitsSpec& f, const Configured& main,
+                       const ExperimentContext& ctx, const std::string& label) {
   const CsvTable t = read_csv(ctx.paper_tables / f.file);
   for (const char* c : {"relation", "x", "y", "model", "published_formula", "published_r2", "published_rmse", "rmse_unit", "n"})
     if (t.column(c) < 0) fail_input(fmt::format("experiment {}: {} has no column {}", e.name, f.file, c));
   std::string md = fmt::format(
-      "\n## Fitted models against the paper ({}, relation `{}`)\n\n"
+      "\n## Fitted models against the paper ({}, relation `{}`){}\n\n"
       "The reference (our truth) fitted as a function of the measurement, reference = f(measured), each model as "
       "the paper fitted it, in the paper's units; R² = 1 - SS_res/SS_tot of the fit (not of estimate against truth). "
       "Our RMSE is sqrt(SS_res/n). The last column applies the published formula itself to our measurements "
@@ -636,7 +738,7 @@ std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Confi
       "| x (measured) | y (reference) | model | published formula | published R² | published RMSE | ours: method | "
       "our formula | our R² | our RMSE | n (paper / ours) | the published formula at our x |\n"
       "| --- | --- | --- | --- | ---: | ---: | --- | --- | ---: | ---: | ---: | --- |\n",
-      f.file, f.relation);
+      f.file, f.relation, label);
   for (const auto& row : t.rows) {
     if (!f.relation.empty() && cell(t, row, "relation") != f.relation) continue;
     const std::string x = cell(t, row, "x"), y = cell(t, row, "y"), model = cell(t, row, "model");
@@ -676,6 +778,17 @@ std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Confi
   return md;
 }
 
+}  // namespace
+
+std::string fits_section(const ExperimentSpec& e, const FitsSpec& f, const Configured& main,
+                         const ExperimentContext& ctx) {
+  if (e.reference_truth.empty()) return fits_table(e, f, main, ctx, "");
+  // The paper fitted its hand-measured reference: ours as y first, then the exact truth as y.
+  return fits_table(e, f, reference_configured(e, main), ctx,
+                    ", y = the reference truth (the paper's instruments, section \"Reference truth\")") +
+         fits_table(e, f, main, ctx, ", y = the exact truth");
+}
+
 std::string sweep_section(const ExperimentSpec& e, const SweepSpec& sw, const SweepCurves& measured,
                           const fs::path& out) {
   const Preset& preset = find_preset(e.preset);
@@ -695,6 +808,17 @@ std::string sweep_section(const ExperimentSpec& e, const SweepSpec& sw, const Sw
                         "one):\n\n| {} | leaves found / true | predicted | plants stopped | registration point RMS mm "
                         "|\n| ---: | ---: | ---: | ---: | ---: |\n{}",
                         sw.option, measured.pipeline_rows);
+  } else if (sw.parameter == "reference_scale") {
+    std::string traits;
+    for (const auto& [t, m] : e.reference_truth) traits += (traits.empty() ? "" : ", ") + std::string(trait_id(t));
+    md += fmt::format("\n## Sweep: {} against the reference error (reference_scale)\n\n", sw.metric);
+    md += fmt::format("The main run's estimates (not run again: they do not depend on the reference) scored against "
+                      "the reference truth with every instrument's error (resolution, sd, relative sd, biases of "
+                      "section \"Reference truth\") multiplied by reference_scale: 0 is the exact truth, 1 the "
+                      "paper's protocol as modelled, 2 and more a cruder one. How far the paper's {} moves between 0 "
+                      "and 1 is the part of it that the reference's own error can explain. Traits: {}; the data: "
+                      "[sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",
+                      sw.metric, traits, sw.name, sw.name);
   } else {
     md += fmt::format("\n## Sweep: {} against {}\n\n", sw.metric, sw.parameter);
     md += fmt::format("Sensor {}, {} samples per value; the data: [sweeps/{}/sweep.csv](sweeps/{}/sweep.csv).\n",

@@ -39,8 +39,15 @@ struct Configured {
 // without a registration step.
 [[nodiscard]] std::string registration_table(const PipelineResult& result);
 
+// The experiment's reference_truth protocol: per trait the instrument model,
+// its source, and how far the reference truth of the main run's samples lies
+// from the exact truth; "" without one.
+[[nodiscard]] std::string reference_truth_section(const ExperimentSpec& e, const Configured& main);
+
 // The paper's figures (`published`), rows (`rows`) and fitted models (`fits`)
-// beside ours; the tables are read from context.paper_tables.
+// beside ours; the tables are read from context.paper_tables. With the
+// experiment's reference_truth, `published` and `fits` score ours against the
+// reference truth and show the exact-truth figures beside (labelled).
 [[nodiscard]] std::string published_section(const ExperimentSpec& e, const PublishedSpec& p, const Configured& main,
                                             const ExperimentContext& context);
 

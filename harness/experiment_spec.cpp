@@ -5,6 +5,7 @@
 #include "harness/experiment.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <fstream>
@@ -194,6 +195,46 @@ void check_option_sweep(const ExperimentSpec& e, const SweepSpec& s, const Value
     check_values(m->id, m->options);
 }
 
+// reference_truth: trait -> instrument model; lengths, areas, volumes and
+// angles in `unit` (default SI, which for angles is deg), every number
+// finite and >= 0 but the biases, and a source.
+ReferenceProtocol read_reference_truth(const Value& v) {
+  v.expect_map("expected a mapping: trait -> instrument model");
+  ReferenceProtocol out;
+  for (const auto& [id, m] : v.entries()) {
+    const auto trait = find_trait(id);
+    if (!trait) m.fail(fmt::format("unknown trait '{}'", id));
+    m.expect_map("expected a mapping: instrument, unit, resolution, sd, relative_sd, bias, relative_bias, source");
+    m.expect_keys({"instrument", "unit", "resolution", "sd", "relative_sd", "bias", "relative_bias", "source"});
+    const Quantity q = trait_info(*trait).quantity;
+    double per_unit = 1.0;  // SI per the file's unit
+    if (const auto u = m.find("unit")) {
+      check_unit(*u);
+      const UnitInfo* info = find_unit(u->as<std::string>());
+      if (info->length_power != length_power(q) || (q == Quantity::Angle && info->name != "deg"))
+        u->fail(fmt::format("unit '{}' is not a unit of {} ({})", info->name, id, si_unit(q)));
+      per_unit = info->si_per_unit;
+    }
+    InstrumentModel im;
+    im.instrument = m.get<std::string>("instrument", "");
+    im.source = m.get<std::string>("source", "");
+    if (im.instrument.empty()) m.fail_at("instrument", "required: what measured the reference");
+    if (im.source.empty()) m.fail_at("source", "required: where the model's numbers come from (the paper, a datasheet, ours)");
+    const auto number = [&](const char* key, bool signed_ok) {
+      const double x = m.get<double>(key, 0.0);
+      if (!std::isfinite(x) || (!signed_ok && x < 0.0)) m.fail_at(key, fmt::format("{} (expected a finite number{})", x, signed_ok ? "" : " >= 0"));
+      return x;
+    };
+    im.resolution = number("resolution", false) * per_unit;
+    im.sd = number("sd", false) * per_unit;
+    im.bias = number("bias", true) * per_unit;
+    im.relative_sd = number("relative_sd", false);
+    im.relative_bias = number("relative_bias", true);
+    out[*trait] = std::move(im);
+  }
+  return out;
+}
+
 TargetSpec read_target(const ExperimentSpec& e, const Value& t) {
   t.expect_keys({"what", "sample", "min", "max", "source"});
   if (e.pipeline.empty()) t.fail("targets need a pipeline (they check its segmentation or registration)");
@@ -235,8 +276,9 @@ SweepSpec read_sweep(const ExperimentSpec& e, const Value& item) {
   s.option = n.get<std::string>("option", "");
   if (const auto settings = n.find("settings")) s.settings = read_settings(e, *settings);
   if (s.parameter != "noise_mm" && s.parameter != "density_per_mm2" && s.parameter != "keep_fraction" &&
-      s.parameter != "option")
-    n.fail_at("parameter", "'" + s.parameter + "' (known: noise_mm, density_per_mm2, keep_fraction, option)");
+      s.parameter != "option" && s.parameter != "reference_scale")
+    n.fail_at("parameter",
+              "'" + s.parameter + "' (known: noise_mm, density_per_mm2, keep_fraction, option, reference_scale)");
   if (s.values.empty()) n.fail_at("values", "required, a list of numbers");
   if (!find_metric(s.metric)) n.fail_at("metric", "unknown metric '" + s.metric + "'");
   if (s.parameter == "option") {
@@ -244,6 +286,15 @@ SweepSpec read_sweep(const ExperimentSpec& e, const Value& item) {
     if (s.sensor || n.has("noise_mm") || n.has("density_per_mm2") || n.has("keep_fraction") || n.has("count"))
       n.fail("an option sweep runs on the main data: no sensor, noise_mm, density_per_mm2, keep_fraction or count");
     check_option_sweep(e, s, n);
+  } else if (s.parameter == "reference_scale") {
+    // The main run's estimates again, scored at each multiple of the error model.
+    if (e.reference_truth.empty()) n.fail_at("parameter", "reference_scale needs the experiment's reference_truth");
+    if (s.sensor || n.has("noise_mm") || n.has("density_per_mm2") || n.has("keep_fraction") || n.has("count") ||
+        n.has("method") || n.has("option") || n.has("settings"))
+      n.fail("a reference_scale sweep scores the main run's estimates: no sensor, noise_mm, density_per_mm2, "
+             "keep_fraction, count, method, option or settings");
+    for (double v : s.values)
+      if (!(v >= 0.0) || !std::isfinite(v)) n.fail_at("values", fmt::format("{} (expected finite scales >= 0)", v));
   } else if (!s.method.empty() || !s.option.empty()) {
     n.fail("method and option belong to parameter: option");
   }
@@ -256,7 +307,7 @@ ExperimentSpec read_experiment(const fs::path& path) {
   const Value root(yaml::parse_file(path, "experiment"));
   root.expect_keys({"name", "description", "preset", "count", "seed", "sensor", "methods", "bootstrap", "published",
                     "fits", "sweeps", "plant_cloud", "settings", "pipeline", "write_views", "pose_rotation_error_deg",
-                    "pose_translation_error", "rows", "targets"});
+                    "pose_translation_error", "rows", "targets", "reference_truth"});
   ExperimentSpec e;
   e.name = root.get<std::string>("name", "");
   e.preset = root.get<std::string>("preset", "");
@@ -298,6 +349,8 @@ ExperimentSpec read_experiment(const fs::path& path) {
     for (const auto& r : rows->items()) e.rows.push_back(read_rows(r));
   if (const auto fits = root.find("fits"))
     for (const auto& f : fits->one_or_list()) e.fits.push_back(read_fits(f));
+  // Before the sweeps: a reference_scale sweep needs it.
+  if (const auto reference = root.find("reference_truth")) e.reference_truth = read_reference_truth(*reference);
   if (const auto sweeps = root.find("sweeps"))
     for (const auto& s : sweeps->items()) e.sweeps.push_back(read_sweep(e, s));
   if (const auto targets = root.find("targets"))

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "harness/experiment.hpp"
 #include "support/errors.hpp"
+#include "support/paths.hpp"
 #include "support/temp_dir.hpp"
 
 namespace fs = std::filesystem;
@@ -418,4 +419,121 @@ TEST(Experiment, PipelineExperimentWithStageSweep) {
               (void)read_experiment(write(d, "r.yaml", "name: r\npreset: eggplant-kinect\npipeline: eggplant-lw\nmethods: 'lw.*'\n"));
             }).find("a pipeline names its own methods"),
             std::string::npos);
+}
+
+// Issue 17, point 3: with the paper's protocol (reference_truth) the published
+// table scores ours against the reference truth (the values of
+// reference_truth.csv) and shows the exact-truth figure beside; the
+// reference_scale sweep scores the same estimates, and at 0 it is the exact
+// figure.
+TEST(Experiment, PaperFiguresAgainstTheReferenceTruth) {
+  tb::test::TempDir d;
+  const auto tables = d.folder("tables");
+  std::ofstream(tables / "paper.csv") << "method,trait,published_mape_pct,n\npca_box,leaf_length,5.0,6\n";
+  const auto file = write(d, "x.yaml",
+                          "name: tiny\npreset: eggplant-kinect\ncount: 6\nseed: 2\nmethods: lw.pca_box\nbootstrap: 20\n"
+                          "published: {file: paper.csv, metric: mape, column: published_mape_pct, method_prefix: 'lw.'}\n"
+                          "reference_truth:\n  leaf_length: {instrument: tape, unit: mm, resolution: 5, sd: 4, source: test}\n"
+                          "sweeps:\n  - {name: ref, parameter: reference_scale, values: [0, 1, 3], metric: mape}\n");
+  const auto out = d.path() / "out";
+  const std::string md = run_experiment(read_experiment(file), out, with_tables(tables));
+  // Our MAPE against either truth, from results.csv and reference_truth.csv.
+  const CsvTable results = read_csv(out / "run/results.csv");
+  const CsvTable reference = read_csv(out / "reference_truth.csv");
+  ASSERT_EQ(reference.header, (std::vector<std::string>{"sample", "trait", "exact", "reference", "instrument"}));
+  std::map<std::string, std::pair<double, double>> truth;  // sample -> exact, reference
+  for (const auto& r : reference.rows) {
+    EXPECT_EQ(r[1], "leaf_length");
+    EXPECT_EQ(r[4], "tape");
+    const double ref = std::stod(r[3]);
+    EXPECT_NEAR(ref * 200.0, std::round(ref * 200.0), 1e-9) << "a multiple of the 5 mm graduation: " << ref;
+    truth[r[0]] = {std::stod(r[2]), ref};
+  }
+  ASSERT_EQ(truth.size(), 6u);
+  const auto col = [&](const char* name) { return static_cast<std::size_t>(results.column(name)); };
+  double exact_sum = 0.0, ref_sum = 0.0;
+  std::size_t n = 0;
+  for (const auto& r : results.rows) {
+    if (r[col("trait")] != "leaf_length" || r[col("status")] != "ok") continue;
+    const auto& [t, ref] = truth.at(r[col("sample_id")]);
+    EXPECT_DOUBLE_EQ(std::stod(r[col("truth")]), t);
+    const double e = std::stod(r[col("estimate")]);
+    exact_sum += 100.0 * std::abs(e - t) / t;
+    ref_sum += 100.0 * std::abs(e - ref) / ref;
+    ++n;
+  }
+  ASSERT_EQ(n, 6u);
+  const double exact_mape = exact_sum / 6.0, ref_mape = ref_sum / 6.0;
+  EXPECT_GT(std::abs(ref_mape - exact_mape), 1e-3) << "the reference moved nothing";
+  EXPECT_NE(md.find("## Reference truth (the papers' instruments)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| leaf_length | tape | 5 mm | 4 mm |"), std::string::npos) << md;
+  EXPECT_NE(md.find("against the reference truth (the exact truth beside)"), std::string::npos) << md;
+  EXPECT_NE(md.find("| published mape | ours mape vs reference [95 % CI] | ours mape vs exact |"), std::string::npos) << md;
+  const auto row = md.find("| `lw.pca_box` | leaf_length | 5.0 | ");
+  ASSERT_NE(row, std::string::npos) << md;
+  const std::string line = md.substr(row, md.find('\n', row) - row);
+  EXPECT_NE(line.find(fmt::format("| 5.0 | {:.4g} [", ref_mape)), std::string::npos) << line << " " << ref_mape;
+  EXPECT_NE(line.find(fmt::format("] | {:.4g} |", exact_mape)), std::string::npos) << line << " " << exact_mape;
+  // The sweep: the same estimates, 0 is the exact truth, 1 the protocol; only the protocol's traits.
+  const CsvTable sweep = read_csv(out / "sweeps/ref/sweep.csv");
+  std::map<std::string, double> at;
+  for (const auto& r : sweep.rows) {
+    EXPECT_EQ(r[2], "leaf_length");
+    at[r[0]] = std::stod(r[4]);
+  }
+  ASSERT_EQ(at.size(), 3u);
+  EXPECT_NEAR(at.at("0"), exact_mape, 1e-9 * exact_mape);
+  EXPECT_NEAR(at.at("1"), ref_mape, 1e-9 * ref_mape);
+  EXPECT_NE(md.find("## Sweep: mape against the reference error (reference_scale)"), std::string::npos) << md;
+  // No sweep run folder: nothing ran again.
+  EXPECT_FALSE(fs::exists(out / "sweeps/ref/runs"));
+}
+
+TEST(Experiment, ReferenceTruthIsReadStrictly) {
+  tb::test::TempDir d;
+  const auto error = [&](const std::string& name, const std::string& text) {
+    return message_of([&] { (void)read_experiment(write(d, name, "name: x\npreset: eggplant-kinect\n" + text)); });
+  };
+  EXPECT_NE(error("a.yaml", "sweeps:\n  - {name: s, parameter: reference_scale, values: [0, 1]}\n")
+                .find("reference_scale needs the experiment's reference_truth"),
+            std::string::npos);
+  EXPECT_NE(error("b.yaml", "reference_truth:\n  leaf_length: {instrument: tape, unit: cm2, sd: 1, source: s}\n")
+                .find("unit 'cm2' is not a unit of leaf_length"),
+            std::string::npos);
+  EXPECT_NE(error("c.yaml", "reference_truth:\n  leaf_length: {instrument: tape, sd: 0.001}\n").find("source: required"),
+            std::string::npos);
+  EXPECT_NE(error("d.yaml", "reference_truth:\n  leaf_girth: {instrument: tape, sd: 0.001, source: s}\n")
+                .find("unknown trait 'leaf_girth'"),
+            std::string::npos);
+  EXPECT_NE(error("e.yaml", "reference_truth:\n  leaf_length: {instrument: tape, sd: -1, source: s}\n").find("sd: -1"),
+            std::string::npos);
+  const ExperimentSpec e = read_experiment(
+      write(d, "f.yaml", "name: x\npreset: eggplant-kinect\nreference_truth:\n  leaf_length: {instrument: tape, unit: mm, "
+                         "resolution: 1, sd: 0.5, relative_sd: 0.01, source: s}\n  leaf_inclination: {instrument: "
+                         "inclinometer, resolution: 0.1, sd: 3, source: s}\n"));
+  ASSERT_EQ(e.reference_truth.size(), 2u);
+  EXPECT_DOUBLE_EQ(e.reference_truth.at(Trait::LeafLength).resolution, 0.001);
+  EXPECT_DOUBLE_EQ(e.reference_truth.at(Trait::LeafLength).sd, 0.0005);
+  EXPECT_DOUBLE_EQ(e.reference_truth.at(Trait::LeafLength).relative_sd, 0.01);
+  EXPECT_DOUBLE_EQ(e.reference_truth.at(Trait::LeafInclination).sd, 3.0);  // degrees
+}
+
+// Every committed experiment file is read, and each reference_truth model
+// (issue 17, point 3) names its instrument and source and has some error.
+TEST(Experiment, CommittedExperimentFilesReadAndTheirProtocolsHaveSources) {
+  const fs::path dir = fs::path(tb::test::source_dir()) / "results/experiments";
+  std::size_t files = 0, protocols = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    const ExperimentSpec e = read_experiment(entry.path());
+    protocols += !e.reference_truth.empty();
+    for (const auto& [trait, m] : e.reference_truth) {
+      EXPECT_FALSE(m.instrument.empty()) << entry.path() << " " << trait_id(trait);
+      EXPECT_FALSE(m.source.empty()) << entry.path() << " " << trait_id(trait);
+      EXPECT_GT(m.resolution + m.sd + m.relative_sd, 0.0) << entry.path() << " " << trait_id(trait);
+    }
+  }
+  EXPECT_GE(files, 11u);
+  EXPECT_EQ(protocols, files) << "every paper's experiment sets its reference protocol";
 }
