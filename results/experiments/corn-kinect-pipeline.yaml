@@ -48,3 +48,18 @@ targets:
   - {what: leaves_found_fraction, min: 0.9, source: "Table 1: leaf areas of the 20 plants (target 90 % found)"}
   - {what: stem_precision, min: 0.9, source: "the stalk ellipse segments the stem (target 0.9)"}
   - {what: stem_recall, min: 0.9, source: "the stalk ellipse segments the stem (target 0.9)"}
+sweeps:
+  - {name: reference_error, parameter: reference_scale, values: [0, 0.5, 1, 2, 4], metric: mape}   # the same estimates against the reference at multiples of its error
+# The paper's manual measurements (corn-kinect 3, Table 1, Figs. 16-17),
+# modelled per trait (issue 17, point 3): the published tables are scored
+# against this reference truth, the exact truth beside
+# (harness/reference_truth.hpp). The paper names no instrument.
+reference_truth:
+  stem_major_axis: {instrument: "calliper (ours: 'manual measurement')", unit: mm, resolution: 0.01, sd: 0.2,
+                    source: "Table 1: manual values printed to 0.01 mm (a digital calliper's resolution); 0.2 mm sd ours (jaws on a soft, elliptical stalk); the paper gives no figure"}
+  stem_minor_axis: {instrument: "calliper (ours: 'manual measurement')", unit: mm, resolution: 0.01, sd: 0.2,
+                    source: "Table 1: manual values printed to 0.01 mm (a digital calliper's resolution); 0.2 mm sd ours; the paper gives no figure"}
+  height_extent: {instrument: "tape or ruler (ours: 'manual measurement')", unit: mm, resolution: 1, sd: 5,
+                  source: "3, Fig. 16: manual plant height; 1 mm graduation and 5 mm sd ours (where a corn plant's top is, by eye); the paper gives no figure"}
+  leaf_area: {instrument: "2-D image of the leaf (ours: 'two-dimensional experimental measurement')", relative_sd: 0.02,
+              source: "3: 'in good agreement with the two-dimensional experimental measurement results'; 2 % relative sd ours; the paper gives no figure"}

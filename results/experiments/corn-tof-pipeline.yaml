@@ -39,6 +39,7 @@ published:
 # each view aligned to all the others (ours).
 # And r, t read literally as caps on each view's correction (limit_correction).
 sweeps:
+  - {name: reference_error, parameter: reference_scale, values: [0, 0.5, 1, 2, 4], metric: mape}   # the same estimates against the reference at multiples of its error
   - {name: icp_scheme, parameter: option, method: reg.icp, option: sequential, values: [0, 1], metric: mape}
   - {name: icp_limit, parameter: option, method: reg.icp, option: limit_correction, values: [1], metric: mape}
 # And ICP's correspondence distance (ours): 7 mm in the main run; 5 mm, and
@@ -78,3 +79,20 @@ rows:
     trait: leaf_angle
     unit_column: unit
     columns: {angle.ransac_plane: [plane_fit, plane_fit_error_pct], angle.skeleton: [skeleton, skeleton_error_pct]}
+# The paper's ground truth (corn-tof 3, Tables 1-3), modelled per trait
+# (issue 17, point 3): the published tables are scored against this
+# reference truth, the exact truth beside (harness/reference_truth.hpp).
+# The paper names no instrument for its ground truth.
+reference_truth:
+  stem_major_axis: {instrument: "calliper (ours)", unit: mm, resolution: 0.1, sd: 0.2,
+                    source: "Table 1 prints the ground truth to 0.01 cm (a vernier calliper's 0.1 mm); 0.2 mm sd ours (jaws on a soft, elliptical stem); the paper gives no figure"}
+  stem_minor_axis: {instrument: "calliper (ours)", unit: mm, resolution: 0.1, sd: 0.2,
+                    source: "Table 1 prints the ground truth to 0.01 cm (a vernier calliper's 0.1 mm); 0.2 mm sd ours; the paper gives no figure"}
+  stem_height: {instrument: "ruler (ours)", unit: mm, resolution: 1, sd: 2,
+                source: "ours: 1 mm graduation; 2 mm sd (the top of the stem, the bottom of the second leaf from the top, found by eye); Table 1 prints 0.01 cm, finer than a ruler reads, so not taken as the instrument's"}
+  leaf_length: {instrument: "tape along the leaf (ours)", unit: mm, resolution: 1, sd: 2,
+                source: "ours: 1 mm graduation, 2 mm sd (a tape along a curved blade); the paper gives no figure"}
+  leaf_area: {instrument: "leaf area measurement (ours)", relative_sd: 0.02,
+              source: "ours: 2 % relative sd, the order of an area meter's or a scanned leaf's error; the paper names no instrument"}
+  leaf_angle: {instrument: "protractor (ours)", resolution: 1, sd: 2,
+               source: "ours: 1 deg graduation, 2 deg sd (the leaf's plane near the stem by eye); Table 2 prints 0.01 deg, not taken as the instrument's"}

@@ -13,6 +13,7 @@ published:
   metric: r2
   method_prefix: "lw."
 sweeps:
+  - {name: reference_error, parameter: reference_scale, values: [0, 0.5, 1, 2, 4], metric: r2}   # the same estimates against the reference at multiples of its error
   - name: noise
     parameter: noise_mm
     values: [0, 0.25, 0.5, 1, 2, 3]
@@ -25,3 +26,13 @@ sweeps:
     sensor: ideal
     noise_mm: 0.5
     metric: mape
+# The paper's "actual" length and width (eggplant-lw 2.2, 3), modelled per
+# trait (issue 17, point 3): the published R² table is scored against this
+# reference truth, the exact truth beside (harness/reference_truth.hpp).
+# The paper names no instrument; 2.2: the actual measurement is "the curve
+# distance from the starting point to the end point on the leaf".
+reference_truth:
+  leaf_length: {instrument: "flexible tape along the leaf (ours)", unit: mm, resolution: 1, sd: 1,
+                source: "2.2: a curve distance along the leaf; 1 mm graduation and 1 mm reading sd ours; the paper gives no figure"}
+  leaf_width: {instrument: "flexible tape along the leaf (ours)", unit: mm, resolution: 1, sd: 1,
+               source: "2.2: a curve distance along the leaf; 1 mm graduation and 1 mm reading sd ours; the paper gives no figure"}

@@ -36,6 +36,7 @@ targets:
   - {what: leaves_found, sample: 1, min: 20, source: "III-C: 21 of 23 segmented (target: within one)"}
   - {what: leaves_found, sample: 2, min: 19, source: "III-C: 20 of 21 segmented (target: within one)"}
 sweeps:
+  - {name: reference_error, parameter: reference_scale, values: [0, 0.5, 1, 2, 4], metric: mape}   # the same estimates against the reference at multiples of its error
   - {name: don_spacing, parameter: option, method: seg.stem_don, option: spacing, values: [0, 0.0015, 0.002, 0.003], metric: mape}
   - {name: don_threshold, parameter: option, method: seg.stem_don, option: threshold, values: [0.03, 0.06, 0.09, 0.12, 0.18], metric: mape}
 # Tables II and III leaf by leaf: the paper's leaves (this species' rows),
@@ -57,3 +58,15 @@ rows:
     error: published_difference
     error_kind: absolute
     methods: {leaf_inclination: angle.pca_normal}
+# The paper's ground truths (mvs-ornamentals III-D, Fig. 14; III-E), modelled
+# per trait (issue 17, point 3): the published tables are scored against this
+# reference truth, the exact truth beside (harness/reference_truth.hpp).
+reference_truth:
+  leaf_area: {instrument: "leaf clamped flat under glass beside a 16 cm2 square, photographed, Otsu threshold", relative_sd: 0.01,
+              source: "III-D-1, Fig. 14: leaf / square pixel ratio; 1 % relative sd ours (boundary pixels of leaf and square, flattening); the paper gives no figure"}
+  leaf_length: {instrument: "2-D minimum bounding box of the flattened leaf's image", unit: mm, sd: 0.5,
+                source: "III-D-1, Fig. 14 ([60]); 0.5 mm sd ours (boundary pixels, flattening); the paper gives no figure"}
+  leaf_width: {instrument: "2-D minimum bounding box of the flattened leaf's image", unit: mm, sd: 0.5,
+               source: "III-D-1, Fig. 14 ([60]); 0.5 mm sd ours (boundary pixels, flattening); the paper gives no figure"}
+  leaf_inclination: {instrument: "digital inclinometer DXL360S (Jingyan)", resolution: 0.1, sd: 3.76,
+                     source: "III-E: 'The average measurement error of ground truth by the inclinometer is about 3.0 deg': a mean |error| of 3.0 deg is a normal sd of 3.0 sqrt(pi/2) = 3.76 deg (the conversion ours); 0.1 deg: Table III prints its ground truth to 0.1 deg"}
