@@ -241,9 +241,13 @@ std::string reference_truth_section(const ExperimentSpec& e, const Configured& m
                                                           static_cast<double>(n - 1)))
                             : kNan;
     const auto in_unit = [&](double v) { return fmt::format("{} {}", num(v * u.per_si), u.name); };
-    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", trait_id(trait), m.instrument,
+    const auto cell_text = [](std::string t) {  // a '|' of the text would end the table cell
+      for (std::size_t i = t.find('|'); i != std::string::npos; i = t.find('|', i + 2)) t.insert(i, "\\");
+      return t;
+    };
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", trait_id(trait), cell_text(m.instrument),
                       in_unit(m.resolution), in_unit(m.sd), num(m.relative_sd), in_unit(m.bias), num(m.relative_bias),
-                      m.source, n, n ? in_unit(mean) : "–", n > 1 ? in_unit(sd) : "–",
+                      cell_text(m.source), n, n ? in_unit(mean) : "–", n > 1 ? in_unit(sd) : "–",
                       n_rel ? num(rel / static_cast<double>(n_rel)) : "–");
   }
   return md;

@@ -116,7 +116,7 @@ TEST(Experiment, ErrorsNameFileLineAndKey) {
     const auto [file, message] = at("c.yaml", "name: x\npreset: eggplant-kinect\nsweeps:\n  - name: s\n"
                                               "    parameter: wind\n    values: [1]\n");
     EXPECT_EQ(message, "experiment: " + file + ":5: sweeps.s.parameter: 'wind' (known: noise_mm, density_per_mm2, "
-                                               "keep_fraction, option)");
+                                               "keep_fraction, option, reference_scale)");
   }
   {
     const auto [file, message] = at("d.yaml", "name: x\n\npreset: tomato\n");
@@ -433,7 +433,7 @@ TEST(Experiment, PaperFiguresAgainstTheReferenceTruth) {
   const auto file = write(d, "x.yaml",
                           "name: tiny\npreset: eggplant-kinect\ncount: 6\nseed: 2\nmethods: lw.pca_box\nbootstrap: 20\n"
                           "published: {file: paper.csv, metric: mape, column: published_mape_pct, method_prefix: 'lw.'}\n"
-                          "reference_truth:\n  leaf_length: {instrument: tape, unit: mm, resolution: 5, sd: 4, source: test}\n"
+                          "reference_truth:\n  leaf_length: {instrument: tape, unit: mm, resolution: 5, sd: 4, source: 'mean |e| ours'}\n"
                           "sweeps:\n  - {name: ref, parameter: reference_scale, values: [0, 1, 3], metric: mape}\n");
   const auto out = d.path() / "out";
   const std::string md = run_experiment(read_experiment(file), out, with_tables(tables));
@@ -467,6 +467,7 @@ TEST(Experiment, PaperFiguresAgainstTheReferenceTruth) {
   EXPECT_GT(std::abs(ref_mape - exact_mape), 1e-3) << "the reference moved nothing";
   EXPECT_NE(md.find("## Reference truth (the papers' instruments)"), std::string::npos) << md;
   EXPECT_NE(md.find("| leaf_length | tape | 5 mm | 4 mm |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| mean \\|e\\| ours | 6 |"), std::string::npos) << "a '|' of the source escaped: " << md;
   EXPECT_NE(md.find("against the reference truth (the exact truth beside)"), std::string::npos) << md;
   EXPECT_NE(md.find("| published mape | ours mape vs reference [95 % CI] | ours mape vs exact |"), std::string::npos) << md;
   const auto row = md.find("| `lw.pca_box` | leaf_length | 5.0 | ");
