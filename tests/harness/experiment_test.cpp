@@ -371,7 +371,14 @@ TEST(Experiment, RawViewExperimentReportsTheRegistrationResidual) {
   const auto row = md.find("| lettuce-kinect_0001 | 1 reg.turntable | 18 |");
   ASSERT_NE(row, std::string::npos);
   const auto line = md.substr(row, md.find('\n', row) - row);
-  const std::string main_rms = line.substr(line.rfind("| ", line.size() - 3) + 2, std::string::npos);
+  // Its cells: plant, step, views, rotation RMS / max, translation RMS / max,
+  // point RMS, the plant points' RMS.
+  std::vector<std::string> cells;
+  for (std::size_t b = 1, e; (e = line.find(" |", b)) != std::string::npos; b = e + 2) cells.push_back(line.substr(b + 1, e - b - 1));
+  ASSERT_EQ(cells.size(), 9u) << line;
+  const std::string main_rms = cells[7];
+  // The lettuce scene labels the plant's points: their own RMS is there too.
+  EXPECT_NE(cells[8], "–") << line;
   EXPECT_NE(md.find("registration point RMS mm"), std::string::npos) << md;
   EXPECT_NE(md.find("| 0 | 0/0 | 0 | 0 | " + main_rms.substr(0, main_rms.find(' '))), std::string::npos)
       << main_rms << "\n" << md;
