@@ -328,6 +328,10 @@ std::string run_experiment(const ExperimentSpec& e, const fs::path& out, const E
   md += "\n";
   md += fmt::format("- data: preset `{}` ({}), {} samples, sensor {}, seed {}\n", e.preset, preset.description,
                     main.run.samples, sensor_name(e.sensor.value_or(preset.sensor)), e.seed);
+  md += e.selection.empty()
+            ? std::string("- selection: not stated (every sample the preset draws is scored; the experiment file "
+                          "names no selection of the paper's)\n")
+            : fmt::format("- selection: {}\n", e.selection);
   if (!e.pipeline.empty()) md += fmt::format("- pipeline: `{}` (its stages and their costs: [run/report.md](run/report.md))\n", e.pipeline);
   if (e.write_views)
     md += fmt::format("- raw views synthesised; the rig's reported view poses err by {} ° and {} mm per view (random "

@@ -38,6 +38,8 @@
 // File format (YAML; every key but name and preset optional):
 //   name: eggplant-lw
 //   description: one line
+//   selection: "..."            # the paper's sample selection and how ours follows it (printed
+//                                # under the data; absent: the report says no selection is stated)
 //   preset: eggplant-kinect      # traitbench list presets
 //   count: 20                    # default: the preset's
 //   seed: 1
@@ -208,6 +210,7 @@ struct TargetSpec {
 
 struct ExperimentSpec {
   std::string name, description, preset;
+  std::string selection;  // the paper's selection of samples and ours (empty: not stated)
   int count = 0;
   std::uint64_t seed = 1;
   std::optional<SensorKind> sensor;

@@ -308,7 +308,7 @@ ExperimentSpec read_experiment(const fs::path& path) {
   const Value root(yaml::parse_file(path, "experiment"));
   root.expect_keys({"name", "description", "preset", "count", "seed", "sensor", "methods", "bootstrap", "published",
                     "fits", "sweeps", "plant_cloud", "settings", "pipeline", "write_views", "pose_rotation_error_deg",
-                    "pose_translation_error", "rows", "targets", "reference_truth"});
+                    "pose_translation_error", "rows", "targets", "reference_truth", "selection"});
   ExperimentSpec e;
   e.name = root.get<std::string>("name", "");
   e.preset = root.get<std::string>("preset", "");
@@ -316,6 +316,7 @@ ExperimentSpec read_experiment(const fs::path& path) {
   if (e.preset.empty()) root.fail_at("preset", "required");
   (void)root.at("preset").checked([&] { return &find_preset(e.preset); });
   e.description = root.get<std::string>("description", "");
+  e.selection = root.get<std::string>("selection", "");
   e.count = root.get<int>("count", 0);
   if (e.count < 0) root.fail_at("count", "must be >= 0");
   e.seed = root.get<std::uint64_t>("seed", 1);

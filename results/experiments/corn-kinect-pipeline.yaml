@@ -7,6 +7,7 @@
 # (paper-tables README): compared with our pearson_r.
 name: corn-kinect-pipeline
 description: corn-kinect's whole pipeline from 10 raw Kinect views of 20 maize plants (Table 1, height and leaf area).
+selection: "Table 1 measures the 20 plants and the leaves cut from them; ours: every plant, each leaf scored where the pipeline found it (the coverage columns count the rest)"
 preset: corn-kinect
 count: 20
 seed: 1

@@ -10,6 +10,7 @@
 # Pearson r: our r2).
 name: corn-tof-pipeline
 description: corn-tof's whole pipeline from 72 raw SR4000 views of 5 V3 corn plants (Tables 1-3).
+selection: "Tables 1-2 measure every leaf of the five plants; ours: every plant, each leaf scored where the pipeline found it (the coverage columns count the rest)"
 preset: corn-tof-v3
 count: 5
 seed: 1

@@ -6,6 +6,7 @@
 # and seed), so the two reports compare raw against pre-processed points.
 name: eggplant-lw-pipeline
 description: Leaf length and width of 20 eggplant leaves after the paper's outlier removal and MLS smoothing (run --pipeline eggplant-lw).
+selection: "eggplant-lw 2.1 picked by hand complete leaves without occlusion; the preset draws single leaves, each drawn again until its blade faces the camera within 60 deg (leaf.face_camera_within_deg), so every leaf is unoccluded and every one is scored"
 preset: eggplant-kinect
 count: 20
 seed: 1

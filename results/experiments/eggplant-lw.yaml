@@ -4,6 +4,7 @@
 # controlled Gaussian noise, so that each method's degradation is its own.
 name: eggplant-lw
 description: Leaf length and width of 20 eggplant leaves from single Kinect v2 views (eggplant-lw 2.1-3), every length/width method.
+selection: "eggplant-lw 2.1 picked by hand complete leaves without occlusion; the preset draws single leaves, each drawn again until its blade faces the camera within 60 deg (leaf.face_camera_within_deg), so every leaf is unoccluded and every one is scored"
 preset: eggplant-kinect
 count: 20
 seed: 1

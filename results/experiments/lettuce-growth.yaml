@@ -9,6 +9,7 @@
 # long for one sitting; the fits need no more.
 name: lettuce-growth
 description: Total and projected leaf area and volume of 21 lettuce plants (3 per stage) at 7 stages, Kinect v2, 18 views (lettuce-kinect 2.6, Table 3), plant-level area and volume methods.
+selection: "lettuce-kinect 2.7 grew 63 pots, 9 per weekly stage, and lost some before measuring (Table 4's n); ours: every pot drawn, none lost"
 preset: lettuce-kinect
 count: 21
 seed: 1

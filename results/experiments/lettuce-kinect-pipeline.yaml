@@ -8,6 +8,7 @@
 # lettuce-kinect-views.yaml).
 name: lettuce-kinect-pipeline
 description: lettuce-kinect's whole pipeline from raw merged Kinect v2 scene scans of 63 pots (Tables 3-4).
+selection: "lettuce-kinect 2.7 grew 63 pots, 9 per weekly stage, and lost some before measuring (Table 4's n); ours: every pot drawn, none lost"
 preset: lettuce-kinect
 count: 63
 seed: 1

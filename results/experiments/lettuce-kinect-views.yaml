@@ -10,6 +10,7 @@
 # registration error; its Fig. 6 shows visibly aligned views).
 name: lettuce-kinect-views
 description: lettuce-kinect's whole pipeline from 18 raw Kinect v2 views per pot, 14 pots (registration residual, Tables 3-4).
+selection: "lettuce-kinect 2.7 grew 63 pots, 9 per weekly stage, and lost some before measuring (Table 4's n); ours: every pot drawn (a subset of the count the merged-scan experiment uses), none lost"
 preset: lettuce-kinect
 count: 14
 seed: 1

@@ -5,6 +5,7 @@
 # facet triangle filter lambda; the outline's alpha) and a noise sweep.
 name: maranta-area
 description: Leaf area of Maranta arundinacea samples 1 and 2 (23 / 21 leaves) from multi-view stereo (mvs-ornamentals III-A, III-D-3, Table I), every leaf-area method.
+selection: "mvs-ornamentals III-D averaged only the segmented leaves large enough to measure (Table I's n per sample); the first table scores every leaf of both plants, the second (select_largest) the paper's n largest per sample"
 preset: maranta-mvs
 count: 2
 seed: 1

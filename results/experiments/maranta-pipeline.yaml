@@ -8,6 +8,7 @@
 # Table II's mean errors per sample beside ours.
 name: maranta-pipeline
 description: mvs-ornamentals' segmentation and leaf traits from raw MVS clouds of two maranta samples (Tables II-III, III-C counts).
+selection: "III-C counts every leaf of the plant; Tables II-III average the paper's measurable leaves: the first tables score every matched leaf, the second (select_largest) the paper's n largest per sample"
 preset: maranta-mvs
 count: 2
 seed: 1

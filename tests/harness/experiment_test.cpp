@@ -145,9 +145,29 @@ TEST(Experiment, SmallExperimentEndToEnd) {
   EXPECT_NE(md.find("| `lw.not_ours` | leaf_width | 0.9 | no rows (not run, or no leaf matched) |"), std::string::npos)
       << md;
   EXPECT_NE(md.find("## Sweep: mape against noise_mm"), std::string::npos);
+  // No selection key: the report says none is stated.
+  EXPECT_NE(md.find("- selection: not stated (every sample the preset draws is scored"), std::string::npos) << md;
   for (const char* f : {"report.md", "run/summary.csv", "data/manifest.csv", "sweeps/noise/sweep.csv",
                         "sweeps/noise/leaf_length.png", "sweeps/noise/runs/noise_mm_1/run/results.csv"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+}
+
+// Issue 17: the paper's sample selection, as the experiment file states it,
+// under the data.
+TEST(Experiment, TheSelectionIsPrintedUnderTheData) {
+  tb::test::TempDir d;
+  const auto file = write(d, "s.yaml",
+                          "name: sel\npreset: eggplant-kinect\ncount: 2\nmethods: lw.pca_box\nbootstrap: 20\n"
+                          "selection: \"unoccluded leaves only (eggplant-lw 2.1); ours all unoccluded\"\n");
+  const auto e = read_experiment(file);
+  EXPECT_EQ(e.selection, "unoccluded leaves only (eggplant-lw 2.1); ours all unoccluded");
+  const std::string md = run_experiment(e, d.path() / "out", {});
+  const auto data = md.find("- data: preset `eggplant-kinect`");
+  const auto sel = md.find("- selection: unoccluded leaves only (eggplant-lw 2.1); ours all unoccluded\n");
+  ASSERT_NE(data, std::string::npos) << md;
+  ASSERT_NE(sel, std::string::npos) << md;
+  EXPECT_LT(data, sel);
+  EXPECT_EQ(md.find("- selection: not stated"), std::string::npos);
 }
 
 // Issue 17: both sides' n beside a paper's figure; the paper's n from its
