@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "support/simple_plants.hpp"
 #include "synthetic/leaf_contact.hpp"
 #include "synthetic/plant.hpp"
 
@@ -67,28 +68,19 @@ TEST(LeafContact, CrossingSheetsCountTheirCrossingFaces) {
 
 namespace {
 
-// A straight stem and two flat elliptic blades (L = 0.2, W = 0.1) leaving it
-// at one height: the second at `azimuth_deg`, `elevation_deg` above
-// horizontal.
+// tests/support's one-leaf plant (a flat elliptic blade, L = 0.2, W = 0.1,
+// on a straight stem), the stem round (6 mm radius), both blades 0.3 mm
+// thick, leaving the stem at 0.08 m: the first horizontal at azimuth 0, the
+// second at `azimuth_deg`, `elevation_deg` above horizontal.
 PlantSpec two_leaf_plant(double azimuth_deg, double elevation_deg, bool separate) {
-  PlantSpec p;
-  p.crop = Crop::Maize;
-  p.pot = PotSpec{};
-  p.stem.base = Vec3(0, 0, p.pot->soil_height);
-  p.stem.length = 0.1;
-  p.stem.semi_major_base = p.stem.semi_major_top = 0.006;
-  p.stem.semi_minor_base = p.stem.semi_minor_top = 0.006;
-  LeafSpec leaf;
-  leaf.shape.length = 0.2;
-  leaf.shape.width = 0.1;
-  leaf.thickness = 0.0003;
-  leaf.pose.elevation_deg = 0.0;
-  p.leaves.push_back(leaf);
-  p.placements.push_back({0.08, 0.0});
-  leaf.pose.elevation_deg = elevation_deg;
-  p.leaves.push_back(leaf);
+  PlantSpec p = tb::test::one_leaf_plant();
+  p.stem.semi_minor_base = p.stem.semi_minor_top = p.stem.semi_major_base;
+  p.leaves[0].thickness = 0.0003;
+  p.placements[0].height = 0.08;
+  LeafSpec second = p.leaves[0];
+  second.pose.elevation_deg = elevation_deg;
+  p.leaves.push_back(second);
   p.placements.push_back({0.08, azimuth_deg});
-  p.backdrop = false;
   p.separate_leaves = separate;
   return p;
 }
