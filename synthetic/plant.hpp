@@ -62,9 +62,11 @@ struct PlantSpec {
   double stem_axes_height = 0.02;         // m above the stem base, for the stem axes truth
   std::uint64_t seed = 1;                 // soil unevenness
   // Real leaves touch but never pass through one another (leaf_contact.hpp).
-  // On: build_plant turns a leaf whose blade or petiole crosses an earlier
-  // leaf (or comes closer to its blade than the blade's thickness) about the
-  // stem, 5 degrees at a time alternately either way up to 90 degrees (ours),
+  // On: build_plant turns a leaf about the stem when its blade crosses an
+  // earlier leaf's blade or petiole (or lies closer to a blade than its
+  // thickness, to a petiole than half of it) or its petiole crosses (or lies
+  // within half a thickness of) an earlier blade; petioles are not tested
+  // against petioles, which all leave the stem; 5 degrees at a time alternately either way up to 90 degrees (ours),
   // and keeps the first azimuth that clears; a leaf that clears nowhere keeps
   // the azimuth with the fewest crossing faces. Off: leaves stand where
   // they were drawn, crossing or not.
