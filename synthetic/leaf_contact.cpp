@@ -33,7 +33,6 @@ Triangle triangle(const TriangleMesh& m, const std::array<std::int32_t, 3>& f) {
 struct OrganObstacles::Tree {
   Triangles triangles;
   AabbTree tree;
-  bool built = false;
 };
 
 OrganObstacles::OrganObstacles() : tree_(std::make_unique<Tree>()) {}
@@ -50,8 +49,8 @@ void OrganObstacles::add(const TriangleMesh& mesh) {
     tree_->triangles.push_back(t);
     tree_->tree.insert(Primitive(std::prev(tree_->triangles.cend())));
   }
-  tree_->tree.build();
-  tree_->tree.accelerate_distance_queries();
+  // CGAL builds the tree, and the search tree of its distance queries, at
+  // the next query: organs added in a row (or last) cost no build.
 }
 
 MeshContact OrganObstacles::contact(const TriangleMesh& mesh, double clearance) const {
