@@ -430,9 +430,14 @@ std::string rows_section(const ExperimentSpec& e, const RowsSpec& spec, const Co
   }
   std::string md = fmt::format("\n## {} ({}): the paper's rows beside ours\n\nOur items are other plants (and "
                                "leaves) than the paper's: the columns compare, the rows do not pair. Ours in sample "
-                               "order (leaf rows: the matched leaves, by plant and leaf); {} (computed for a paper row that prints none).\n",
+                               "order (leaf rows: the matched leaves, by plant and leaf); {} (computed for a paper row that prints none).{}\n",
                                spec.title, spec.file,
-                               spec.absolute ? "difference = |estimate - truth|" : "error = |estimate - truth| / truth");
+                               spec.absolute ? "difference = |estimate - truth|" : "error = |estimate - truth| / truth",
+                               e.reference_truth.empty()
+                                   ? ""
+                                   : " Where the paper's protocol lists the trait (section \"Reference truth\"), ours "
+                                     "is also scored against the reference truth, as the paper's rows were against its "
+                                     "hand measurement: the last two columns.");
   for (const auto& s : series) {
     const auto trait = find_trait(s.trait);
     if (!trait) fail_input(fmt::format("experiment {}: {}: unknown trait '{}'", e.name, spec.file, s.trait));
@@ -444,14 +449,20 @@ std::string rows_section(const ExperimentSpec& e, const RowsSpec& spec, const Co
     std::stable_sort(ours.begin(), ours.end(),
                      [](const ResultRow* a, const ResultRow* b) { return a->sample_id < b->sample_id; });
     const std::string err = spec.absolute ? fmt::format("difference {}", s.unit) : std::string("error %");
+    // With the paper's protocol (ExperimentSpec::reference_truth) ours is
+    // also scored against the reference truth, as the paper's rows were
+    // against its hand measurement: two more columns.
+    const auto model = e.reference_truth.find(*trait);
+    const bool with_ref = model != e.reference_truth.end();
     md += fmt::format("\n### `{}` {} ({})\n\n| paper: {} | truth | estimate | {} | ours: sample | truth | "
-                      "estimate | {} |\n| --- | ---: | ---: | ---: | --- | ---: | ---: | ---: |\n",
+                      "estimate | {} |{}\n| --- | ---: | ---: | ---: | --- | ---: | ---: | ---: |{}\n",
                       s.method, s.trait, s.unit, spec.item.empty() ? std::string("row") : fmt::format("{}", fmt::join(spec.item, " / ")),
-                      err, err);
-    double paper_sum = 0.0, our_sum = 0.0;
-    std::size_t paper_n = 0;
+                      err, with_ref ? err + " vs exact" : err,
+                      with_ref ? fmt::format(" reference | {} vs reference |", err) : "", with_ref ? " ---: | ---: |" : "");
+    double paper_sum = 0.0, our_sum = 0.0, ref_sum = 0.0;
+    std::size_t paper_n = 0, ref_n = 0;
     for (std::size_t k = 0; k < std::max(s.rows.size(), ours.size()); ++k) {
-      std::string left = "| | | | ", right = "| | | | |";
+      std::string left = "| | | | ", right = with_ref ? "| | | | | | |" : "| | | | |";
       if (k < s.rows.size()) {
         const auto& p = s.rows[k];
         left = fmt::format("| {} | {} | {} | {} ", p.item, p.truth, p.estimate, p.error);
@@ -463,12 +474,21 @@ std::string rows_section(const ExperimentSpec& e, const RowsSpec& spec, const Co
         our_sum += err;
         right = fmt::format("| {} | {} | {} | {} |", r.sample_id, num(*r.truth / scale), num(*r.estimate / scale),
                             format_fixed(err, 2));
+        if (with_ref) {
+          const double ref = reference_value(model->second, *r.truth, e.seed, r.sample_id, *trait);
+          const bool defined = spec.absolute || ref != 0.0;
+          if (defined) ref_sum += relative(ref, *r.estimate) / (spec.absolute ? scale : 1.0), ++ref_n;
+          right += fmt::format(" {} | {} |", num(ref / scale), defined ? format_fixed(relative(ref, *r.estimate) / (spec.absolute ? scale : 1.0), 2) : "–");
+        }
       }
       md += left + right + "\n";
     }
-    md += fmt::format("| **mean** | | | **{}** | **{} rows** | | | **{}** |\n",
+    const auto mean_of = [](double sum, std::size_t n) {
+      return n == 0 ? std::string("–") : format_fixed(sum / static_cast<double>(n), 2);
+    };
+    md += fmt::format("| **mean** | | | **{}** | **{} rows** | | | **{}** |{}\n",
                       paper_n ? format_fixed(paper_sum / static_cast<double>(paper_n), 2) : "–", ours.size(),
-                      ours.empty() ? "–" : format_fixed(our_sum / static_cast<double>(ours.size()), 2));
+                      mean_of(our_sum, ours.size()), with_ref ? fmt::format(" | **{}** |", mean_of(ref_sum, ref_n)) : "");
   }
   if (series.empty()) md += "\nNone of the table's traits is measured here.\n";
   return md;

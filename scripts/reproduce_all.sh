@@ -50,9 +50,29 @@ step() {  # step NAME COMMAND...: runs it when wanted, prints its time
 }
 
 step baselines env BASELINE_DIR="$stage/baselines" scripts/check_baseline.sh "$tb" --update
+# The runs the findings quote beside an experiment, on its data (each command
+# is the one the findings text gives):
+extra_runs() {  # extra_runs NAME: after experiment NAME, into its folder
+  local dir=$stage/$1
+  case $1 in
+    maranta-area)  # AREA_FINDINGS: GPT with the paper's pre-processing off
+      for r in 3 10; do
+        "$tb" run --dataset "$dir/data" --methods area.gpt_mesh --set area.gpt_mesh:voxel_spacings=0 \
+          --set area.gpt_mesh:mls_spacings=0 --set "area.gpt_mesh:radius_spacings=$r" \
+          --out "$dir/gpt_without_preprocessing_radius$r" --quiet
+      done ;;
+    corn-tof-pipeline)  # PIPELINE_FINDINGS: the boundary polygon on the labelled leaves
+      "$tb" run --dataset "$dir/data" --methods lw.boundary_polygon,area.boundary_polygon \
+        --out "$dir/boundary_polygon_perfect_segmentation" --quiet ;;
+  esac
+}
+experiment() {  # experiment FILE NAME
+  "$tb" experiment "$1" --out "$stage/$2"
+  extra_runs "$2"
+}
 for f in results/experiments/*.yaml; do
   name=$(basename "$f" .yaml)
-  step "$name" "$tb" experiment "$f" --out "$stage/$name"
+  step "$name" experiment "$f" "$name"
 done
 
 scripts/maize_polycam_dataset.sh "$root" "$tmp/maize" >/dev/null

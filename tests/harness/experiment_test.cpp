@@ -314,6 +314,54 @@ TEST(Experiment, RowTablesSetThePapersRowsBesideOurs) {
             std::string::npos);
 }
 
+// Issue 17: with the paper's protocol a per-item table scores each of our
+// rows against the reference truth too (the value of reference_truth.csv),
+// two columns beside the exact-truth error, and both means at the foot.
+TEST(Experiment, RowTablesAlsoScoreOursAgainstTheReferenceTruth) {
+  tb::test::TempDir d;
+  const auto tables = d.folder("tables");
+  std::ofstream(tables / "t1.csv") << "plant,trait,unit,truth,estimate,published_error_pct\n"
+                                       "1,leaf_length,cm,10.0,11.0,10.00\n";
+  const auto file = write(d, "r.yaml",
+                          "name: rows\npreset: eggplant-kinect\ncount: 3\nseed: 2\nmethods: lw.pca_box\nbootstrap: 0\n"
+                          "reference_truth:\n  leaf_length: {instrument: tape, unit: mm, resolution: 5, sd: 4, source: ours}\n"
+                          "rows:\n  - {file: t1.csv, title: T1, item: [plant], unit_column: unit, error: published_error_pct,\n"
+                          "     methods: {leaf_length: lw.pca_box}}\n");
+  const auto out = d.path() / "out";
+  const std::string md = run_experiment(read_experiment(file), out, with_tables(tables));
+  EXPECT_NE(md.find("| ours: sample | truth | estimate | error % vs exact | reference | error % vs reference |"),
+            std::string::npos)
+      << md;
+  const CsvTable results = read_csv(out / "run/results.csv");
+  const CsvTable reference = read_csv(out / "reference_truth.csv");
+  std::map<std::string, double> ref_of;
+  for (const auto& r : reference.rows) ref_of[r[0]] = std::stod(r[3]);
+  const auto col = [&](const char* name) { return static_cast<std::size_t>(results.column(name)); };
+  std::vector<std::vector<std::string>> ours;
+  for (const auto& r : results.rows)
+    if (r[col("trait")] == "leaf_length" && r[col("status")] == "ok") ours.push_back(r);
+  std::sort(ours.begin(), ours.end(), [&](const auto& a, const auto& b) { return a[col("sample_id")] < b[col("sample_id")]; });
+  ASSERT_EQ(ours.size(), 3u);
+  double exact_sum = 0.0, ref_sum = 0.0;
+  bool moved = false;
+  for (std::size_t k = 0; k < ours.size(); ++k) {
+    const auto& r = ours[k];
+    const double t = std::stod(r[col("truth")]), v = std::stod(r[col("estimate")]);
+    const double ref = ref_of.at(r[col("sample_id")]);
+    moved = moved || std::abs(ref - t) > 1e-9;
+    exact_sum += 100 * std::abs(v - t) / t;
+    ref_sum += 100 * std::abs(v - ref) / ref;
+    const std::string line = fmt::format("| {} | {:.4g} | {:.4g} | {:.2f} | {:.4g} | {:.2f} |", r[col("sample_id")], t * 100,
+                                         v * 100, 100 * std::abs(v - t) / t, ref * 100, 100 * std::abs(v - ref) / ref);
+    EXPECT_NE(md.find((k == 0 ? "| 1 | 10.0 | 11.0 | 10.00 " : "| | | | ") + line), std::string::npos) << line << "\n" << md;
+  }
+  EXPECT_TRUE(moved) << "the 5 mm graduation and 4 mm sd moved no reference";
+  EXPECT_NE(md.find(fmt::format("| **mean** | | | **10.00** | **3 rows** | | | **{:.2f}** | | **{:.2f}** |", exact_sum / 3,
+                                ref_sum / 3)),
+            std::string::npos)
+      << md;
+}
+
 // Option sweeps run one method at each value on the main data; published
 // figures per group; per-sample values; fitted models in the paper's units.
 TEST(Experiment, OptionSweepGroupsAndFits) {
