@@ -12,6 +12,7 @@ group: "plant"                         # the manifest's group of every sample; w
 plant:  # the plant's architecture (level plant)
   architecture: maize                 # stem, pot and phyllotaxis as synthetic/plant.hpp draws them: V3 maize seedling, tall maize, lettuce rosette, potted ornamentals; one of maize | maize_tall | lettuce | maranta | dieffenbachia; only for level plant; source: corn-tof 3.1, corn-kinect Table 1, lettuce-kinect 2.7, mvs-ornamentals III-A
   leaf_counts: [5, 6, 6, 7]                # leaves of sample i: entry i mod the list's length; [] draws the architecture's own range; list of integers in [1, 200] leaves; only for level plant; source: mvs-ornamentals III-C (23 / 21 and 10 / 8 leaves); [] ours
+  separate_leaves: on                 # a leaf whose blade or petiole crosses an earlier leaf is turned about the stem (5 deg steps, up to 90 deg) to the first azimuth where it only touches: real leaves lie on one another but never pass through; one of on | off; only for level plant; source: mvs-ornamentals II-F, Fig. 5 (its overlaps are all contacts); steps ours; off keeps the drawn azimuths
 leaf:  # every leaf's shape, deformation and pose
   outline: strap                      # the outline family (synthetic/leaf_outline.hpp): Gielis superformula or maize strap; one of gielis | strap; source: per crop: leaf.source
   length_m: [0.12, 0.55]              # flattened blade length L (base junction to tip), drawn uniformly; [min, max] with min <= max, both in (0, 2] m; only for level leaf or a plant.architecture other than lettuce (lettuce: plant.outer_leaf_length_m); source: per crop: leaf.source
@@ -39,6 +40,9 @@ rig:  # the turntable set-up of the depth cameras (kinect_v2, sr4000)
   distance_m: 1                       # camera centre to the aim point; number in (0, 10] m; source: per crop: rig.source
   tilt_down_deg: 0                    # optical axis below horizontal; number in [-89, 89] deg; source: per crop: rig.source
   frames_averaged: 1                  # depth frames averaged per view; integer in [1, 1000] frames; source: per crop: rig.source
+  noise_scale: 1                      # multiplies the camera's axial depth noise (1: its published model, 0: noise-free depths); number in [0, 100]; source: ours: 1 keeps the sensor model (synthetic/sensor_noise.hpp); other values for ablations
+  flying_pixels: on                   # mixed pixels at depth edges (a point between the surfaces a pixel straddles); one of on | off; source: ours: on keeps the sensor model (synthetic/sensor_depth_camera.hpp); off for ablations
+  scatter_fraction: 0.3               # fraction of a translucent leaf's returns measured a few mm too deep (light scattered inside it); number in [0, 1]; source: ours: 0.3 keeps the sensor model (synthetic/sensor_depth_camera.hpp, lettuce-kinect 2.4.1); 0 for ablations
   crop_radius_m: 0.4                  # depth-camera and ideal scans keep the points within this distance of the table's axis (inside the wall 1 m behind it); number in (0, 1) m; source: ours: the papers' pass-through filters
   source: "corn-tof 3.1: SR4000, 72 views at 5 deg; level camera (2.1.3 turns every view about the camera's own y axis, exact only with tilt 0); distance 1.0 m (beyond the SR4000's 0.8 m calibrated minimum, a V3 plant inside the 34.6 deg vertical field) and aim height 0.3 m ours"  # where this crop's rig numbers come from; text; source: ours
 mvs:  # the multi-view stereo camera rings (sensor mvs)

@@ -142,6 +142,26 @@ TEST(CropFile, EveryPresetFileIsWhatCropShowPrintsAndParsesBack) {
   }
 }
 
+// The crop files committed beside results/ (the maize twin that
+// scripts/maize_sim_to_real.sh reads, the ablations' step files) still load:
+// a key added to the format must be added to them too, or
+// scripts/reproduce_all.sh stops at their step.
+TEST(CropFile, EveryCropFileCommittedUnderResultsLoads) {
+  const fs::path results = fs::path(test::source_dir()) / "results";
+  std::size_t loaded = 0;
+  for (const auto& e : fs::recursive_directory_iterator(results)) {
+    if (!e.is_regular_file() || e.path().extension() != ".yaml") continue;
+    const fs::path rel = fs::relative(e.path(), results);
+    if (*rel.begin() == "experiments") continue;  // experiment files, not crop files
+    const std::string text = slurp(e.path());
+    if (text.find("\nlevel: ") == std::string::npos || text.find("\nleaf:") == std::string::npos) continue;
+    SCOPED_TRACE(rel.string());
+    EXPECT_NO_THROW((void)load_crop_file(e.path()));
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 1u) << "results/maize-sim-to-real/maize-polycam-twin.yaml at least";
+}
+
 TEST(CropFile, EveryKeyLineCarriesItsComment) {
   for (const auto& f : embedded_crop_files()) {
     std::istringstream in{std::string(f.text)};
