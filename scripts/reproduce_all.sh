@@ -17,6 +17,9 @@
 # TRAITBENCH: the binary (default build/harness/traitbench); DATA_ROOT: the
 # folder holding real/ (default $TRAITBENCH_DATA, else ../shared/data).
 # Prints each step's time and the total; the README gives the measured total.
+# A step that fails does not stop the others; then nothing is copied into
+# results/ and the script exits 1 naming the failed steps (the staged outputs
+# are kept for a look).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 only=""
@@ -39,14 +42,24 @@ stage=$tmp/results  # mirrors results/
 mkdir -p "$stage"
 start=$(date +%s)
 wanted() { [ -z "$only" ] || [[ $only == *",$1,"* ]]; }
-step() {  # step NAME COMMAND...: runs it when wanted, prints its time
+failed=()
+step() {  # step NAME COMMAND...: runs it when wanted, prints its time; a failing step does not stop the others
   local name=$1 t0
   shift
   wanted "$name" || return 0
   t0=$(date +%s)
   echo "== $name"
-  "$@"
-  echo "== $name: $(($(date +%s) - t0)) s"
+  local rc
+  set +e
+  ( set -e; "$@" )  # not in an `if`: there bash would ignore set -e inside the step
+  rc=$?
+  set -e
+  if [ $rc -eq 0 ]; then
+    echo "== $name: $(($(date +%s) - t0)) s"
+  else
+    echo "== $name: FAILED (exit $rc) after $(($(date +%s) - t0)) s" >&2
+    failed+=("$name")
+  fi
 }
 
 step baselines env BASELINE_DIR="$stage/baselines" scripts/check_baseline.sh "$tb" --update
@@ -151,6 +164,14 @@ step maize-sim-to-real scripts/maize_sim_to_real.sh "$tb" "$root" "$stage/maize-
 
 step mvs-ornamentals-ablation scripts/mvs_ornamentals_ablation.sh "$tb" "$stage/mvs-ornamentals-ablation"
 
+# A failed step: nothing goes into results/ (it would mix this commit's
+# outputs with older ones); the staged outputs are kept for a look.
+if [ ${#failed[@]} -gt 0 ]; then
+  trap - EXIT
+  echo "reproduce_all: ${#failed[@]} step(s) failed: ${failed[*]}; results/ is unchanged; the other steps'" \
+    "outputs are in $stage" >&2
+  exit 1
+fi
 # Everything ran from the clean commit: now into results/ (the committed
 # texts beside the outputs, README.md and FINDINGS.md, are not touched).
 cp -r "$stage/." results/
