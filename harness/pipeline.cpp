@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/random.hpp"
+#include "harness/pipeline_file.hpp"
 #include "harness/unit_json.hpp"
 
 namespace tb {
@@ -291,7 +292,9 @@ PlantUnitOutput run_plant_unit(const PlantUnit& unit, const PipelineRunContext& 
 const Pipeline& find_pipeline(const std::string& name) {
   for (const auto& p : builtin_pipelines())
     if (p.name == name) return p;
-  fail_usage(fmt::format("unknown pipeline '{}' (known: {})", name, known_names()));
+  if (name.ends_with(".yaml") || name.find('/') != std::string::npos) return load_pipeline_file(name);
+  fail_usage(fmt::format("unknown pipeline '{}' (known: {}; or a pipeline file's path, NAME.yaml)", name,
+                         known_names()));
 }
 
 void validate_pipeline(const Pipeline& p, const StageCatalogue& stages, const MethodCatalogue& methods) {

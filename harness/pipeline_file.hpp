@@ -32,4 +32,11 @@ namespace tb {
 // Throws tb::Error (Input) "pipeline: NAME:LINE: KEY: problem".
 [[nodiscard]] Pipeline parse_pipeline(std::string_view text, const std::string& name);
 
+// A pipeline file outside the binary (`run --pipeline path/to/file.yaml`:
+// e.g. an edited copy of a built-in's harness/pipelines/NAME.yaml), read
+// once per path and kept for the process (the reference stays valid). Its name must differ from every built-in's, so that a report
+// never names a built-in for an edited copy. Throws tb::Error (Input)
+// naming the file: unreadable, malformed, or a built-in's name.
+[[nodiscard]] const Pipeline& load_pipeline_file(const std::string& path);
+
 }  // namespace tb

@@ -5,6 +5,11 @@
 // Where a paper's order or a parameter is not printed, a file's `choices`
 // says what we chose.
 #include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -31,6 +36,23 @@ const std::vector<Pipeline>& builtin_pipelines() {
     return v;
   }();
   return pipelines;
+}
+
+const Pipeline& load_pipeline_file(const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<const Pipeline>> loaded;
+  const std::lock_guard lock(mutex);
+  if (const auto it = loaded.find(path); it != loaded.end()) return *it->second;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail_input(fmt::format("pipeline: cannot read the pipeline file {}", path));
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  auto p = std::make_unique<const Pipeline>(parse_pipeline(text, path));
+  for (const auto& b : builtin_pipelines())
+    if (b.name == p->name)
+      fail_input(fmt::format("pipeline: {}: name: '{}' is a built-in pipeline's; an edited copy needs a name of its own "
+                             "(reports name the pipeline)",
+                             path, p->name));
+  return *loaded.emplace(path, std::move(p)).first->second;
 }
 
 std::vector<std::string> preprocessing_notes(const std::vector<std::string>& method_ids) {

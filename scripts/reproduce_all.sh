@@ -74,6 +74,14 @@ extra_runs() {  # extra_runs NAME: after experiment NAME, into its folder
           --set area.gpt_mesh:mls_spacings=0 --set "area.gpt_mesh:radius_spacings=$r" \
           --out "$dir/gpt_without_preprocessing_radius$r" --quiet
       done ;;
+    corn-kinect-pipeline)  # its pipeline with the paper's stalk-to-z step (reg.principal_axis) on plants 1, 5, 9, 13, 17
+      mkdir -p "$dir/principal_axis"
+      sed -e 's/^name: corn-kinect$/name: corn-kinect-principal-axis/' \
+        -e 's/^  - stage: seg.stem_ellipse$/  - stage: reg.principal_axis\n  - stage: seg.stem_ellipse/' \
+        harness/pipelines/corn-kinect.yaml >"$dir/principal_axis/pipeline.yaml"
+      grep -q "stage: reg.principal_axis" "$dir/principal_axis/pipeline.yaml"
+      "$tb" run --dataset "$dir/data" --pipeline "$dir/principal_axis/pipeline.yaml" --shard 0/4 --bootstrap 0 \
+        --out "$dir/principal_axis" --quiet ;;
     corn-tof-pipeline)  # PIPELINE_FINDINGS: the boundary polygon on the labelled leaves
       "$tb" run --dataset "$dir/data" --methods lw.boundary_polygon,area.boundary_polygon \
         --out "$dir/boundary_polygon_perfect_segmentation" --quiet ;;

@@ -55,5 +55,11 @@ choices:
     by 0.5 deg and 2 mm the pair RMS stays at 3.0-3.5 mm against 2.8-2.9 mm converged, and 14 of 51 leaves are
     found on the first five plants against 46 of 51 (results/corn-kinect-pipeline/ABLATION.md)
   - >-
+    the paper's turn of the cloud "so that the corn stalk is along the z-axis direction" (its principal component,
+    the centroid to the origin: stage reg.principal_axis) is not in the sequence, which takes the stalk along the
+    turntable's z: our corn-kinect plants are nearly as wide as they are tall, their first principal component is
+    not the stalk, and the step turns them far off z (results/corn-kinect-pipeline/principal_axis/, made with this
+    file plus the step)
+  - >-
     the stem is every point inside the stalk ellipse grown by 2 mm, fitted on the section 2 cm above the
     plant's lowest point within 5 cm of the axis (seg.stem_ellipse's defaults, ours)

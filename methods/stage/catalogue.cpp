@@ -12,6 +12,7 @@
 #include "methods/stage/filter/statistical_outlier.hpp"
 #include "methods/stage/filter/voxel.hpp"
 #include "methods/stage/reg/icp.hpp"
+#include "methods/stage/reg/principal_axis.hpp"
 #include "methods/stage/reg/turntable.hpp"
 #include "methods/stage/reg/turntable_axis.hpp"
 #include "methods/stage/seg/corn_leaf_cut.hpp"
@@ -35,6 +36,7 @@ const StageCatalogue& builtin_stages() {
     c.add(filter_statistical_outlier_stage());
     c.add(filter_voxel_stage());
     c.add(reg_icp_stage());
+    c.add(reg_principal_axis_stage());
     c.add(reg_turntable_stage());
     c.add(reg_turntable_axis_stage());
     c.add(seg_corn_leaf_cut_stage());

@@ -7,6 +7,9 @@
 #include "harness/pipeline.hpp"
 #include "harness/pipeline_file.hpp"
 #include "support/errors.hpp"
+#include "support/temp_dir.hpp"
+
+#include <fstream>
 
 using namespace tb;
 using tb::test::message_of;
@@ -82,4 +85,30 @@ TEST(PipelineFiles, BadFilesAreRefusedWithFileLineAndKey) {
   ASSERT_EQ(p.measures.size(), 2u);
   EXPECT_EQ(p.measures[0].method, "lw.chord");
   EXPECT_EQ(p.measures[1].settings, (Settings{{"a", "1"}}));
+}
+
+// `--pipeline path/to/file.yaml`: an edited copy of a built-in's file runs
+// under its own name; a copy that keeps the built-in's name, a missing file
+// and an unknown name are refused, naming the file or the known names.
+TEST(PipelineFiles, AnEditedCopyIsFoundByItsPathUnderItsOwnName) {
+  tb::test::TempDir d;
+  std::string text(embedded_file("harness/pipelines/corn-kinect.yaml").text);
+  const auto write = [&](const std::string& name, const std::string& body) {
+    const auto path = d.path() / name;
+    std::ofstream(path) << body;
+    return path.string();
+  };
+  const std::string same = write("same.yaml", text);
+  EXPECT_EQ(message_of([&] { (void)find_pipeline(same); }),
+            "pipeline: " + same + ": name: 'corn-kinect' is a built-in pipeline's; an edited copy needs a name of its "
+            "own (reports name the pipeline)");
+  const auto renamed = text.replace(text.find("name: corn-kinect"), 17, "name: corn-kinect-edited");
+  const std::string path = write("edited.yaml", renamed);
+  const Pipeline& p = find_pipeline(path);
+  EXPECT_EQ(p.name, "corn-kinect-edited");
+  EXPECT_EQ(p.steps.size(), find_pipeline("corn-kinect").steps.size());
+  EXPECT_EQ(&find_pipeline(path), &p);  // read once, kept
+  EXPECT_EQ(message_of([&] { (void)find_pipeline((d.path() / "none.yaml").string()); }),
+            "pipeline: cannot read the pipeline file " + (d.path() / "none.yaml").string());
+  EXPECT_NE(message_of([] { (void)find_pipeline("corn-kinekt"); }).find("known: lettuce-kinect"), std::string::npos);
 }
