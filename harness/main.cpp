@@ -130,7 +130,9 @@ int main(int argc, char** argv) {
   RunArgs ra;
   run_cmd->add_option("--dataset", ra.dataset, "dataset folder with manifest.csv (default: built-in analytic leaves)");
   auto* methods_opt = run_cmd->add_option("--methods", ra.methods, "comma-separated method id globs")->default_val("*");
-  run_cmd->add_option("--pipeline", ra.pipeline, "run a named pipeline (traitbench list pipelines) on raw scans")
+  run_cmd->add_option("--pipeline", ra.pipeline,
+                     "run a named pipeline (traitbench list pipelines) on raw scans, or a pipeline file (FILE.yaml: "
+                     "an edited copy of harness/pipelines/NAME.yaml under its own name)")
       ->excludes(methods_opt);
   run_cmd->add_option("--out", ra.out, "output folder")->default_val("traitbench-out");
   run_cmd->add_option("--jobs", ra.jobs, "parallel samples (0: all cores)")->default_val(0)->check(CLI::Range(0, 1024));
