@@ -1,12 +1,15 @@
 #include "methods/stage/reg/principal_axis.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <fmt/format.h>
 #include <numbers>
 
 #include "core/error.hpp"
 #include "core/sample.hpp"
+#include "methods/common/pca.hpp"
 
 namespace tb {
 namespace {
@@ -31,25 +34,14 @@ const OptionTable<PrincipalAxisOptions>& PrincipalAxisOptions::table() {
 
 PrincipalAxisAlignment principal_axis_alignment(std::span<const Vec3> points, const Vec3& up,
                                                 const PrincipalAxisOptions& o) {
-  if (points.size() < 3) fail(fmt::format("{}: {} points; a principal axis needs at least 3", kId, points.size()));
+  // The covariance and its eigenvectors: the leaf methods' PCA (methods/common/pca.hpp).
+  const PcaFrame pca = pca_frame(points, kId, /*require_plane=*/false);
   PrincipalAxisAlignment a;
-  Vec3 sum = Vec3::Zero();
-  for (const auto& p : points) sum += p;
-  a.centroid = sum / static_cast<double>(points.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : points) {
-    const Vec3 d = p - a.centroid;
-    cov += d * d.transpose();
-  }
-  cov /= static_cast<double>(points.size());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  if (eig.info() != Eigen::Success || !(eig.eigenvalues()(2) > 0.0))
-    fail(fmt::format("{}: the covariance of {} points has no principal axis (largest eigenvalue {} m²)", kId,
-                     points.size(), eig.eigenvalues()(2)));
-  a.axis = eig.eigenvectors().col(2).normalized();  // ascending eigenvalues: the last is the largest
+  a.centroid = pca.centroid;
+  a.axis = pca.axis(0).normalized();  // descending eigenvalues: the first is the largest
   if (a.axis.dot(up) < 0.0) a.axis = -a.axis;
-  a.eigenvalue_ratio = eig.eigenvalues()(1) > 0.0 ? eig.eigenvalues()(2) / eig.eigenvalues()(1)
-                                                  : std::numeric_limits<double>::infinity();
+  a.eigenvalue_ratio = pca.eigenvalues(1) > 0.0 ? pca.eigenvalues(0) / pca.eigenvalues(1)
+                                                : std::numeric_limits<double>::infinity();
   a.tilt_deg = std::acos(std::clamp(a.axis.z(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
   const Eigen::Matrix3d r = Eigen::Quaterniond::FromTwoVectors(a.axis, Vec3::UnitZ()).toRotationMatrix();
   a.transform.linear() = r;

@@ -20,8 +20,9 @@
 // Values: tilt_deg (the angle the principal axis was turned through),
 // centroid_x/y/z (m, before), eigenvalue_ratio (largest over the second: how
 // well the axis is defined; near 1 a plant as wide as it is tall has no
-// principal direction). Throws tb::Error on fewer than 3 points or a
-// degenerate covariance. Deterministic; O(n).
+// principal direction). The covariance and its eigenvectors are
+// methods/common/pca.hpp's (the leaf methods' PCA). Throws tb::Error on
+// fewer than 3 points or points that all coincide. Deterministic; O(n).
 #pragma once
 
 #include <span>

@@ -102,8 +102,8 @@ TEST(StagePrincipalAxis, KeepsThePlantUprightAndOptionallyItsCentroid) {
 TEST(StagePrincipalAxis, RefusesCloudsWithoutAnAxis) {
   Sample two;
   two.cloud.points = {Vec3::Zero(), Vec3::UnitZ()};
-  EXPECT_EQ(test::message_of([&] { (void)run(two); }), "reg.principal_axis: 2 points; a principal axis needs at least 3");
+  EXPECT_EQ(test::message_of([&] { (void)run(two); }), "reg.principal_axis: need at least 3 points, got 2");
   Sample same;
   same.cloud.points.assign(5, Vec3(1, 2, 3));
-  EXPECT_NE(test::message_of([&] { (void)run(same); }).find("has no principal axis"), std::string::npos);
+  EXPECT_EQ(test::message_of([&] { (void)run(same); }), "reg.principal_axis: all 5 points coincide");
 }
